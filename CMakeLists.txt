@@ -1,0 +1,48 @@
+# SPDX-FileCopyrightText: 2026 Enliven contributors
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.22)
+project(Enliven VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ENLIVEN_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(ENLIVEN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ENLIVEN_BUILD_DEMOS "Build the demo programs" ON)
+set(ENLIVEN_ASSETS_DIR "" CACHE PATH
+    "Folder of third-party test models (shared/assets); tests that need it skip when empty")
+
+# Every dependency is a Debian package (scripts/install-deps.sh); nothing is vendored
+# or downloaded at build time.
+find_package(glm CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+# pcg-cpp (libpcg-cpp-dev) is header-only and ships no CMake config.
+find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
+add_library(pcg_cpp INTERFACE)
+target_include_directories(pcg_cpp SYSTEM INTERFACE ${PCG_INCLUDE_DIR})
+
+add_library(enliven_warnings INTERFACE)
+target_compile_options(enliven_warnings INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
+
+add_subdirectory(animation)
+add_subdirectory(mood)
+add_subdirectory(bridge)
+
+if(ENLIVEN_BUILD_DEMOS)
+  find_package(CLI11 CONFIG REQUIRED)
+  add_subdirectory(demos)
+endif()
+
+if(ENLIVEN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest CONFIG REQUIRED)
+  add_subdirectory(tests)
+endif()

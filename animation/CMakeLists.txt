@@ -1,0 +1,12 @@
+# SPDX-FileCopyrightText: 2026 Enliven contributors
+# SPDX-License-Identifier: MIT
+# Rig, pose and the procedural controllers. Knows nothing of AI state.
+# Globbed so that a new controller or tool file needs no edit here.
+file(GLOB ENLIVEN_ANIMATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(enliven_animation STATIC ${ENLIVEN_ANIMATION_SOURCES})
+add_library(Enliven::animation ALIAS enliven_animation)
+target_include_directories(enliven_animation PUBLIC include PRIVATE src)
+target_link_libraries(enliven_animation
+  PUBLIC glm::glm
+  PRIVATE enliven_warnings pcg_cpp TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+target_compile_definitions(enliven_animation PUBLIC GLM_ENABLE_EXPERIMENTAL)

@@ -1,0 +1,34 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// glTF 2.0 import and export. tinygltf stays inside the .cpp files: no runtime header
+// includes it.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "enliven/animation/recording.h"
+#include "enliven/animation/rig.h"
+
+namespace enliven::animation {
+
+/// Reads a .gltf or .glb file (chosen by content, not extension) into a rig description:
+/// the node hierarchy of the default scene's skin joints (or all nodes when there is no
+/// skin) as bones, morph-target names from every mesh (mesh.extras.targetNames, else the
+/// accessor names), de-duplicated. Returns false with a message naming the file on error.
+bool LoadRigDescFromGltfFile(const std::string& path, RigDesc* out, std::string* error);
+bool LoadRigDescFromGltfMemory(std::span<const uint8_t> bytes, RigDesc* out,
+                               std::string* error);
+
+/// Writes `rig` (which must carry a mesh) as a binary glTF: mesh, skin, morph targets and,
+/// when `recording` is non-null and has frames, one animation whose channels carry the
+/// recorded morph weights and bone transforms (linear interpolation, times in seconds).
+bool WriteGlbFile(const Rig& rig, const Recording* recording, const std::string& path,
+                  std::string* error);
+bool WriteGlbMemory(const Rig& rig, const Recording* recording, std::vector<uint8_t>* out,
+                    std::string* error);
+
+}  // namespace enliven::animation

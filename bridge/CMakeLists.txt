@@ -1,0 +1,19 @@
+# SPDX-FileCopyrightText: 2026 Enliven contributors
+# SPDX-License-Identifier: MIT
+# The public C API and the character that composes mood and animation.
+option(ENLIVEN_SHARED "Build the C API as a shared library" OFF)
+if(ENLIVEN_SHARED)
+  set(_enl_kind SHARED)
+else()
+  set(_enl_kind STATIC)
+endif()
+file(GLOB ENLIVEN_BRIDGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(enliven ${_enl_kind} ${ENLIVEN_BRIDGE_SOURCES})
+add_library(Enliven::enliven ALIAS enliven)
+target_include_directories(enliven PUBLIC include PRIVATE src)
+target_link_libraries(enliven PUBLIC enliven_mood PRIVATE enliven_warnings pcg_cpp)
+target_compile_definitions(enliven PRIVATE ENL_BUILDING_LIBRARY)
+if(ENLIVEN_SHARED)
+  target_compile_definitions(enliven PUBLIC ENL_SHARED)
+  set_target_properties(enliven PROPERTIES CXX_VISIBILITY_PRESET hidden)
+endif()

@@ -1,0 +1,8 @@
+# SPDX-FileCopyrightText: 2026 Enliven contributors
+# SPDX-License-Identifier: MIT
+# AI state and its mapping onto animation drives.
+file(GLOB ENLIVEN_MOOD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(enliven_mood STATIC ${ENLIVEN_MOOD_SOURCES})
+add_library(Enliven::mood ALIAS enliven_mood)
+target_include_directories(enliven_mood PUBLIC include PRIVATE src)
+target_link_libraries(enliven_mood PUBLIC enliven_animation PRIVATE enliven_warnings)
