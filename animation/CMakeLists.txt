@@ -7,6 +7,6 @@ add_library(enliven_animation STATIC ${ENLIVEN_ANIMATION_SOURCES})
 add_library(Enliven::animation ALIAS enliven_animation)
 target_include_directories(enliven_animation PUBLIC include PRIVATE src)
 target_link_libraries(enliven_animation
-  PUBLIC glm::glm
-  PRIVATE enliven_warnings pcg_cpp TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+  PUBLIC glm::glm pcg_cpp
+  PRIVATE enliven_warnings TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 target_compile_definitions(enliven_animation PUBLIC GLM_ENABLE_EXPERIMENTAL)

@@ -15,4 +15,15 @@ struct Transform {
   glm::vec3 scale{1.0f};
 };
 
+/// A bone's full local transform from its rest transform and Enliven's offset from rest:
+/// translations add, the offset rotation applies after rest (in the bone's own rest
+/// frame), scales multiply. This is the convention of the C API's ENL_BONE_SPACE_OFFSET.
+inline Transform ApplyOffset(const Transform& rest, const Transform& offset) {
+  Transform local;
+  local.translation = rest.translation + offset.translation;
+  local.rotation = glm::normalize(rest.rotation * offset.rotation);
+  local.scale = rest.scale * offset.scale;
+  return local;
+}
+
 }  // namespace enliven::animation
