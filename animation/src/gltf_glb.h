@@ -1,0 +1,48 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The binary glTF container (glTF 2.0 spec, section 4.4 "GLB File Format Specification"),
+// shared by the importer (to read the JSON chunk before tinygltf does) and the exporter.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+
+namespace enliven::animation::gltf {
+
+inline constexpr uint32_t kGlbMagic = 0x46546C67;  // "glTF" read as little-endian uint32
+inline constexpr uint32_t kGlbVersion = 2;
+inline constexpr uint32_t kGlbChunkJson = 0x4E4F534A;  // "JSON"
+inline constexpr uint32_t kGlbChunkBin = 0x004E4942;   // "BIN\0"
+inline constexpr size_t kGlbHeaderSize = 12;           // magic, version, total length
+inline constexpr size_t kGlbChunkHeaderSize = 8;       // chunk length, chunk type
+
+inline uint32_t ReadU32(std::span<const uint8_t> bytes, size_t offset) {
+  return static_cast<uint32_t>(bytes[offset]) | static_cast<uint32_t>(bytes[offset + 1]) << 8 |
+         static_cast<uint32_t>(bytes[offset + 2]) << 16 |
+         static_cast<uint32_t>(bytes[offset + 3]) << 24;
+}
+
+/// Key in a node's extras that marks the root the exporter adds above a rig's several root
+/// bones (a skin needs a common root); the importer does not make that node a bone.
+inline constexpr const char* kSyntheticRootMarker = "enliven_synthetic_root";
+
+/// True when `bytes` start with the GLB magic (the content decides, not the extension).
+inline bool IsGlb(std::span<const uint8_t> bytes) {
+  return bytes.size() >= 4 && ReadU32(bytes, 0) == kGlbMagic;
+}
+
+/// The JSON chunk of a GLB, or nothing when the container is truncated or malformed.
+inline std::optional<std::string_view> GlbJsonChunk(std::span<const uint8_t> bytes) {
+  if (bytes.size() < kGlbHeaderSize + kGlbChunkHeaderSize || !IsGlb(bytes)) return std::nullopt;
+  const size_t length = ReadU32(bytes, kGlbHeaderSize);
+  if (ReadU32(bytes, kGlbHeaderSize + 4) != kGlbChunkJson) return std::nullopt;
+  const size_t begin = kGlbHeaderSize + kGlbChunkHeaderSize;
+  if (length > bytes.size() - begin) return std::nullopt;
+  return std::string_view(reinterpret_cast<const char*>(bytes.data() + begin), length);
+}
+
+}  // namespace enliven::animation::gltf

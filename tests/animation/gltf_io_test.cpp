@@ -1,0 +1,612 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+#include "enliven/animation/gltf_io.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "enliven/animation/default_character.h"
+#include "gltf_glb.h"
+
+#ifndef ENLIVEN_TEST_OUTPUT_DIR
+#define ENLIVEN_TEST_OUTPUT_DIR "."
+#endif
+#ifndef ENLIVEN_ASSETS_DIR_DEFAULT
+#define ENLIVEN_ASSETS_DIR_DEFAULT ""
+#endif
+
+namespace enliven::animation {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Rest transforms are written as the doubles of the same floats, so they come back exact up
+// to the quaternion renormalization on export.
+constexpr float kRestTolerance = 1e-5f;
+
+std::span<const uint8_t> Bytes(const std::string& text) {
+  return {reinterpret_cast<const uint8_t*>(text.data()), text.size()};
+}
+
+std::string OutputPath(const std::string& file) {
+  return (fs::path(ENLIVEN_TEST_OUTPUT_DIR) / file).string();
+}
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+Transform MakeTransform(glm::vec3 translation, float angle, glm::vec3 axis, glm::vec3 scale) {
+  Transform t;
+  t.translation = translation;
+  t.rotation = glm::angleAxis(angle, glm::normalize(axis));
+  t.scale = scale;
+  return t;
+}
+
+// A 0.2 x 0.6 x 0.2 m box on a four-bone chain (root > spine > head > jaw) with two morph
+// targets: every attribute the exporter writes, on a rig small enough to reason about.
+RigDesc MakeBoxRigDesc() {
+  RigDesc d;
+  d.name = "test_box";
+  d.bones = {
+      {"root", -1, MakeTransform({0.1f, 0.9f, -0.05f}, 0.3f, {0, 1, 0}, {1, 1, 1})},
+      {"spine", 0, MakeTransform({0.0f, 0.25f, 0.02f}, -0.2f, {1, 0, 0.3f}, {1.05f, 1.05f, 1.05f})},
+      {"head", 1, MakeTransform({0.0f, 0.3f, 0.0f}, 0.5f, {0.2f, 0.1f, 1}, {1, 1, 1})},
+      {"jaw", 2, MakeTransform({0.0f, -0.05f, 0.08f}, 0.25f, {1, 0, 0}, {0.9f, 1.0f, 1.2f})},
+  };
+  d.morph_names = {"smile", "blink"};
+
+  MeshData mesh;
+  const glm::vec3 lo(-0.1f, 0.8f, -0.1f);
+  const glm::vec3 hi(0.1f, 1.4f, 0.1f);
+  const glm::vec3 center = 0.5f * (lo + hi);
+  for (int i = 0; i < 8; ++i) {  // corner bits: 1 = max x, 2 = max y, 4 = max z
+    const glm::vec3 p((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
+    mesh.positions.push_back(p);
+    mesh.normals.push_back(glm::normalize(p - center));
+    mesh.colors.push_back({(i & 1) ? 1.0f : 0.2f, (i & 2) ? 1.0f : 0.4f, 0.6f, 1.0f});
+    if (i & 2) {
+      mesh.joints.push_back({2, 3, 0, 0});
+      mesh.weights.push_back({0.6f, 0.4f, 0.0f, 0.0f});
+    } else {
+      mesh.joints.push_back({1, 0, 0, 0});
+      mesh.weights.push_back({1.0f, 0.0f, 0.0f, 0.0f});
+    }
+  }
+  const int quads[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
+                           {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+  for (const auto& q : quads) {
+    for (const auto& tri : {glm::uvec3(q[0], q[1], q[2]), glm::uvec3(q[0], q[2], q[3])}) {
+      const glm::vec3 a = mesh.positions[tri.x], b = mesh.positions[tri.y],
+                      c = mesh.positions[tri.z];
+      const bool outward = glm::dot(glm::cross(b - a, c - a), (a + b + c) / 3.0f - center) > 0;
+      mesh.indices.insert(mesh.indices.end(),
+                          {tri.x, outward ? tri.y : tri.z, outward ? tri.z : tri.y});
+    }
+  }
+  MorphTarget smile{"smile", std::vector<glm::vec3>(8), std::vector<glm::vec3>(8)};
+  MorphTarget blink{"blink", std::vector<glm::vec3>(8), {}};
+  for (int i = 0; i < 8; ++i) {
+    if (i & 2) smile.position_deltas[i] = {(i & 1) ? 0.02f : -0.02f, 0.01f, 0.0f};
+    if (i & 2) smile.normal_deltas[i] = {0.0f, 0.1f, 0.0f};
+    if ((i & 2) && (i & 4)) blink.position_deltas[i] = {0.0f, -0.03f, 0.0f};
+  }
+  mesh.targets = {smile, blink};
+  d.mesh = std::move(mesh);
+  return d;
+}
+
+// Input the validator would refuse if written as is: two root bones (a skin needs a common
+// root), a joint listed twice, an unused joint slot pointing at a bone, weights summing to
+// 0.6, a normal of length 2 and a colour above 1.
+RigDesc MakeTwoRootRigDesc() {
+  RigDesc d;
+  d.name = "two_roots";
+  d.bones = {
+      {"body", -1, MakeTransform({0.0f, 1.0f, 0.0f}, 0.1f, {0, 1, 0}, {1, 1, 1})},
+      {"prop", -1, MakeTransform({0.5f, 0.0f, 0.0f}, -0.4f, {0, 0, 1}, {1, 1, 1})},
+      {"arm", 0, MakeTransform({0.2f, 0.3f, 0.0f}, 0.7f, {1, 0, 0}, {1, 1, 1})},
+  };
+  d.morph_names = {"pout"};
+  MeshData mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  mesh.normals = {{0, 0, 2}, {0, 0, 1}, {0, 0, 1}};
+  mesh.colors = {{1.5f, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}};
+  mesh.joints = {{2, 2, 1, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}};
+  mesh.weights = {{0.3f, 0.3f, 0, 0}, {1, 0, 0, 0}, {0.5f, 0.2f, 0.2f, 0.1f}};
+  mesh.indices = {0, 1, 2};
+  mesh.targets = {{"pout", {{0, 0, 0.01f}, {0, 0, 0}, {0, 0, 0}}, {}}};
+  d.mesh = std::move(mesh);
+  return d;
+}
+
+Rig BuildRig(RigDesc desc) {
+  Rig rig;
+  std::string error;
+  EXPECT_TRUE(Rig::Build(std::move(desc), &rig, &error)) << error;
+  return rig;
+}
+
+// One second at 30 frames per second of both morphs and the spine and head bones.
+Recording MakeOneSecondRecording(const Rig& rig) {
+  Recording r;
+  r.morph_count = static_cast<uint32_t>(rig.morph_names().size());
+  r.bones = {rig.FindBone("spine"), rig.FindBone("head")};
+  const int frames = 31;
+  for (int f = 0; f < frames; ++f) {
+    const float t = static_cast<float>(f) / static_cast<float>(frames - 1);
+    r.times.push_back(t);
+    r.weights.push_back(0.5f - 0.5f * std::cos(glm::two_pi<float>() * t));
+    r.weights.push_back(t > 0.4f && t < 0.6f ? 1.0f : 0.0f);
+    for (int32_t bone : r.bones) {
+      Transform pose = rig.bones()[bone].rest;
+      pose.rotation =
+          glm::normalize(pose.rotation * glm::angleAxis(0.4f * std::sin(glm::two_pi<float>() * t),
+                                                        glm::vec3(0.0f, 1.0f, 0.0f)));
+      r.transforms.push_back(pose);
+    }
+  }
+  return r;
+}
+
+void ExpectNear(const glm::vec3& a, const glm::vec3& b, const std::string& what) {
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], kRestTolerance) << what << "[" << k << "]";
+}
+
+void ExpectSameRig(const Rig& expected, const Rig& actual) {
+  ASSERT_EQ(actual.bones().size(), expected.bones().size());
+  for (const Bone& bone : expected.bones()) {
+    const int32_t index = actual.FindBone(bone.name);
+    ASSERT_GE(index, 0) << "bone '" << bone.name << "' lost";
+    const Bone& got = actual.bones()[index];
+    const std::string parent = bone.parent < 0 ? "" : expected.bones()[bone.parent].name;
+    const std::string got_parent = got.parent < 0 ? "" : actual.bones()[got.parent].name;
+    EXPECT_EQ(got_parent, parent) << bone.name;
+    ExpectNear(got.rest.translation, bone.rest.translation, bone.name + " translation");
+    ExpectNear(got.rest.scale, bone.rest.scale, bone.name + " scale");
+    // q and -q are the same rotation.
+    const float sign = glm::dot(got.rest.rotation, bone.rest.rotation) < 0.0f ? -1.0f : 1.0f;
+    for (int k = 0; k < 4; ++k)
+      EXPECT_NEAR(sign * got.rest.rotation[k], bone.rest.rotation[k], kRestTolerance)
+          << bone.name << " rotation[" << k << "]";
+  }
+  ASSERT_EQ(actual.morph_names().size(), expected.morph_names().size());
+  for (size_t i = 0; i < expected.morph_names().size(); ++i)
+    EXPECT_EQ(actual.morph_names()[i], expected.morph_names()[i]);
+}
+
+Rig RoundTrip(const Rig& rig, const std::string& file) {
+  const std::string path = OutputPath(file);
+  std::string error;
+  EXPECT_TRUE(WriteGlbFile(rig, nullptr, path, &error)) << error;
+  RigDesc desc;
+  EXPECT_TRUE(LoadRigDescFromGltfFile(path, &desc, &error)) << error;
+  EXPECT_EQ(desc.name, fs::path(file).stem().string());
+  EXPECT_FALSE(desc.mesh.has_value()) << "geometry is not imported";
+  return BuildRig(std::move(desc));
+}
+
+nlohmann::json GlbJson(const std::vector<uint8_t>& glb) {
+  const auto text = gltf::GlbJsonChunk(glb);
+  if (!text) return nullptr;
+  return nlohmann::json::parse(*text, nullptr, false);
+}
+
+// ---------------------------------------------------------------------------------------
+// Export, then import.
+
+TEST(GltfIo, RoundTripKeepsBonesAndMorphs) {
+  const Rig rig = BuildRig(MakeBoxRigDesc());
+  const Rig back = RoundTrip(rig, "gltf_io_box.glb");
+  ExpectSameRig(rig, back);
+  EXPECT_EQ(back.name(), "gltf_io_box");
+}
+
+TEST(GltfIo, RoundTripKeepsSeveralRoots) {
+  // The exporter adds a common root above "body" and "prop"; the importer leaves it out.
+  const Rig rig = BuildRig(MakeTwoRootRigDesc());
+  ExpectSameRig(rig, RoundTrip(rig, "gltf_io_two_roots.glb"));
+}
+
+TEST(GltfIo, RoundTripThroughMemory) {
+  const Rig rig = BuildRig(MakeBoxRigDesc());
+  const Recording recording = MakeOneSecondRecording(rig);
+  std::vector<uint8_t> glb;
+  std::string error;
+  ASSERT_TRUE(WriteGlbMemory(rig, &recording, &glb, &error)) << error;
+  RigDesc desc;
+  ASSERT_TRUE(LoadRigDescFromGltfMemory(glb, &desc, &error)) << error;
+  EXPECT_EQ(desc.name, "gltf");
+  ExpectSameRig(rig, BuildRig(std::move(desc)));
+}
+
+TEST(GltfIo, WritesGlbContainer) {
+  const Rig rig = BuildRig(MakeBoxRigDesc());
+  std::vector<uint8_t> glb;
+  std::string error;
+  ASSERT_TRUE(WriteGlbMemory(rig, nullptr, &glb, &error)) << error;
+  ASSERT_GE(glb.size(), 28u);
+  EXPECT_EQ(std::string(glb.begin(), glb.begin() + 4), "glTF");
+  EXPECT_EQ(gltf::ReadU32(glb, 4), 2u);          // container version
+  EXPECT_EQ(gltf::ReadU32(glb, 8), glb.size());  // total length
+  EXPECT_EQ(glb.size() % 4, 0u);                 // chunks are 4-byte padded
+  const nlohmann::json doc = GlbJson(glb);
+  ASSERT_TRUE(doc.is_object());
+  EXPECT_EQ(doc["asset"]["version"], "2.0");
+  EXPECT_EQ(doc["asset"]["generator"], "Enliven");
+  EXPECT_FALSE(doc.contains("animations")) << "no recording, no animation";
+}
+
+TEST(GltfIo, WritesSkinnedMeshAtSceneRootWithNamedTargets) {
+  const Rig rig = BuildRig(MakeBoxRigDesc());
+  const Recording recording = MakeOneSecondRecording(rig);
+  std::vector<uint8_t> glb;
+  std::string error;
+  ASSERT_TRUE(WriteGlbMemory(rig, &recording, &glb, &error)) << error;
+  const nlohmann::json doc = GlbJson(glb);
+  ASSERT_TRUE(doc.is_object());
+
+  const size_t bone_count = rig.bones().size();
+  ASSERT_EQ(doc["nodes"].size(), bone_count + 1);
+  const nlohmann::json& mesh_node = doc["nodes"][bone_count];
+  EXPECT_EQ(mesh_node["mesh"], 0);
+  EXPECT_EQ(mesh_node["skin"], 0);
+  EXPECT_EQ(mesh_node["weights"].size(), 2u);
+  for (const nlohmann::json& node : doc["nodes"]) {
+    if (!node.contains("children")) continue;
+    for (const nlohmann::json& child : node["children"]) EXPECT_NE(child, bone_count);
+  }
+  const nlohmann::json& scene_nodes = doc["scenes"][0]["nodes"];
+  EXPECT_NE(std::find(scene_nodes.begin(), scene_nodes.end(), bone_count), scene_nodes.end());
+
+  EXPECT_EQ(doc["skins"][0]["joints"].size(), bone_count);
+  EXPECT_EQ(doc["skins"][0]["skeleton"], rig.FindBone("root"));
+  EXPECT_EQ(doc["meshes"][0]["extras"]["targetNames"], nlohmann::json({"smile", "blink"}));
+  const nlohmann::json& primitive = doc["meshes"][0]["primitives"][0];
+  for (const char* attribute : {"POSITION", "NORMAL", "COLOR_0", "JOINTS_0", "WEIGHTS_0"})
+    EXPECT_TRUE(primitive["attributes"].contains(attribute)) << attribute;
+  ASSERT_EQ(primitive["targets"].size(), 2u);
+  EXPECT_TRUE(primitive["targets"][0].contains("NORMAL"));
+  EXPECT_FALSE(primitive["targets"][1].contains("NORMAL"));
+
+  ASSERT_EQ(doc["animations"].size(), 1u);
+  const nlohmann::json& animation = doc["animations"][0];
+  EXPECT_EQ(animation["name"], "enliven");
+  // One weights channel, then translation, rotation and scale for each recorded bone.
+  ASSERT_EQ(animation["channels"].size(), 1u + 3u * recording.bones.size());
+  EXPECT_EQ(animation["channels"][0]["target"]["node"], bone_count);
+  EXPECT_EQ(animation["channels"][0]["target"]["path"], "weights");
+  const int weights_output = animation["samplers"][0]["output"];
+  EXPECT_EQ(doc["accessors"][weights_output]["count"], recording.frame_count() * 2);
+  const int input = animation["samplers"][0]["input"];
+  EXPECT_EQ(doc["accessors"][input]["min"][0], 0.0);
+  EXPECT_EQ(doc["accessors"][input]["max"][0], 1.0);
+}
+
+TEST(GltfIo, DefaultCharacterRoundTrip) {
+  RigDesc desc = MakeDefaultCharacterDesc();
+  if (desc.bones.empty()) GTEST_SKIP() << "the built-in character has no bones yet";
+  ASSERT_TRUE(desc.mesh.has_value()) << "the built-in character is documented as skinned";
+  const Rig rig = BuildRig(std::move(desc));
+  ExpectSameRig(rig, RoundTrip(rig, "default_character.glb"));
+}
+
+// ---------------------------------------------------------------------------------------
+// Export errors.
+
+TEST(GltfIo, ExportWithoutMeshFails) {
+  RigDesc desc = MakeBoxRigDesc();
+  desc.mesh.reset();
+  const Rig rig = BuildRig(std::move(desc));
+  std::vector<uint8_t> glb;
+  std::string error;
+  EXPECT_FALSE(WriteGlbMemory(rig, nullptr, &glb, &error));
+  EXPECT_EQ(error, "rig has no mesh to bake");
+  EXPECT_TRUE(glb.empty());
+  const std::string path = OutputPath("gltf_io_no_mesh.glb");
+  fs::remove(path);
+  EXPECT_FALSE(WriteGlbFile(rig, nullptr, path, &error));
+  EXPECT_FALSE(fs::exists(path));
+}
+
+TEST(GltfIo, ExportRefusesTimesNotIncreasing) {
+  const Rig rig = BuildRig(MakeBoxRigDesc());
+  Recording recording = MakeOneSecondRecording(rig);
+  recording.times[5] = recording.times[4];
+  std::vector<uint8_t> glb;
+  std::string error;
+  EXPECT_FALSE(WriteGlbMemory(rig, &recording, &glb, &error));
+  EXPECT_NE(error.find("increasing"), std::string::npos) << error;
+}
+
+TEST(GltfIo, ExportRefusesRecordingSizeMismatch) {
+  const Rig rig = BuildRig(MakeBoxRigDesc());
+  Recording recording = MakeOneSecondRecording(rig);
+  recording.weights.pop_back();
+  std::vector<uint8_t> glb;
+  std::string error;
+  EXPECT_FALSE(WriteGlbMemory(rig, &recording, &glb, &error));
+  EXPECT_NE(error.find("weights"), std::string::npos) << error;
+}
+
+TEST(GltfIo, ExportRefusesRecordingBoneOutOfRange) {
+  const Rig rig = BuildRig(MakeBoxRigDesc());
+  Recording recording = MakeOneSecondRecording(rig);
+  recording.bones[0] = 99;
+  std::vector<uint8_t> glb;
+  std::string error;
+  EXPECT_FALSE(WriteGlbMemory(rig, &recording, &glb, &error));
+  EXPECT_NE(error.find("out of range"), std::string::npos) << error;
+}
+
+// ---------------------------------------------------------------------------------------
+// Import of hand-written files.
+
+TEST(GltfIo, ImportMakesNamesUniqueAndDecomposesMatrices) {
+  // Node 5 is outside the scene, so not a bone (no skins: the default scene's nodes are).
+  const std::string text = R"({
+    "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+    "nodes": [
+      {"name": "a", "children": [1, 2, 3]},
+      {"name": "b"},
+      {"name": "b"},
+      {"matrix": [0, 2, 0, 0, -2, 0, 0, 0, 0, 0, 2, 0, 1, 2, 3, 1], "children": [4]},
+      {"name": "node_3", "rotation": [0, 0, 0, 2]},
+      {"name": "outside"}
+    ]})";
+  RigDesc desc;
+  std::string error;
+  ASSERT_TRUE(LoadRigDescFromGltfMemory(Bytes(text), &desc, &error)) << error;
+  ASSERT_EQ(desc.bones.size(), 5u);
+  const std::vector<std::string> names = {"a", "b", "b_2", "node_3", "node_3_4"};
+  const std::vector<int32_t> parents = {-1, 0, 0, 0, 3};
+  for (size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(desc.bones[i].name, names[i]);
+    EXPECT_EQ(desc.bones[i].parent, parents[i]) << names[i];
+  }
+  // T(1,2,3) * Rz(90 deg) * S(2), column-major.
+  const Transform& m = desc.bones[3].rest;
+  ExpectNear(m.translation, {1, 2, 3}, "matrix translation");
+  ExpectNear(m.scale, {2, 2, 2}, "matrix scale");
+  const glm::quat rz = glm::angleAxis(glm::half_pi<float>(), glm::vec3(0, 0, 1));
+  EXPECT_NEAR(std::fabs(glm::dot(m.rotation, rz)), 1.0f, kRestTolerance);
+  // An unnormalized file quaternion comes back unit length.
+  EXPECT_NEAR(desc.bones[4].rest.rotation.w, 1.0f, kRestTolerance);
+  Rig rig;
+  EXPECT_TRUE(Rig::Build(std::move(desc), &rig, &error)) << error;
+}
+
+TEST(GltfIo, ImportTakesMorphNamesFromExtrasThenAccessors) {
+  const std::string text = R"({
+    "asset": {"version": "2.0"},
+    "accessors": [
+      {"componentType": 5126, "count": 1, "type": "VEC3"},
+      {"componentType": 5126, "count": 1, "type": "VEC3", "name": "y"},
+      {"componentType": 5126, "count": 1, "type": "VEC3", "name": "z"}
+    ],
+    "meshes": [
+      {"primitives": [{"attributes": {"POSITION": 0},
+                       "targets": [{"POSITION": 0}, {"POSITION": 0}]}],
+       "extras": {"targetNames": ["x", "y"]}},
+      {"primitives": [{"attributes": {"POSITION": 0},
+                       "targets": [{"POSITION": 1}, {"POSITION": 2}, {"POSITION": 0}]}]}
+    ],
+    "nodes": [{"name": "face", "mesh": 0}, {"name": "teeth", "mesh": 1}]})";
+  RigDesc desc;
+  std::string error;
+  ASSERT_TRUE(LoadRigDescFromGltfMemory(Bytes(text), &desc, &error)) << error;
+  EXPECT_EQ(desc.morph_names, (std::vector<std::string>{"x", "y", "z", "target_2"}));
+  EXPECT_EQ(desc.bones.size(), 2u) << "no skin and no scene: every node is a bone";
+}
+
+TEST(GltfIo, ImportRefusesUnsupportedRequiredExtension) {
+  const std::string text = R"({
+    "asset": {"version": "2.0"},
+    "extensionsUsed": ["KHR_materials_unlit", "EXT_meshopt_compression"],
+    "extensionsRequired": ["KHR_materials_unlit", "EXT_meshopt_compression"],
+    "nodes": [{"name": "a"}]})";
+  RigDesc desc;
+  std::string error;
+  EXPECT_FALSE(LoadRigDescFromGltfMemory(Bytes(text), &desc, &error));
+  EXPECT_NE(error.find("EXT_meshopt_compression"), std::string::npos) << error;
+
+  const std::string path = OutputPath("gltf_io_meshopt.gltf");
+  WriteText(path, text);
+  EXPECT_FALSE(LoadRigDescFromGltfFile(path, &desc, &error));
+  EXPECT_NE(error.find("EXT_meshopt_compression"), std::string::npos) << error;
+  EXPECT_NE(error.find(path), std::string::npos) << error;
+}
+
+TEST(GltfIo, ImportAcceptsSupportedRequiredExtension) {
+  const std::string text = R"({
+    "asset": {"version": "2.0"},
+    "extensionsUsed": ["KHR_materials_unlit"], "extensionsRequired": ["KHR_materials_unlit"],
+    "nodes": [{"name": "a"}]})";
+  RigDesc desc;
+  std::string error;
+  EXPECT_TRUE(LoadRigDescFromGltfMemory(Bytes(text), &desc, &error)) << error;
+}
+
+TEST(GltfIo, ImportErrorNamesMissingFile) {
+  const std::string path = OutputPath("gltf_io_does_not_exist.glb");
+  RigDesc desc;
+  desc.name = "untouched";
+  std::string error;
+  EXPECT_FALSE(LoadRigDescFromGltfFile(path, &desc, &error));
+  EXPECT_NE(error.find(path), std::string::npos) << error;
+  EXPECT_EQ(desc.name, "untouched");
+}
+
+TEST(GltfIo, ImportErrorNamesFileWithGarbage) {
+  RigDesc desc;
+  std::string error;
+  const std::string text_path = OutputPath("gltf_io_garbage.gltf");
+  WriteText(text_path, "this is not a glTF file");
+  EXPECT_FALSE(LoadRigDescFromGltfFile(text_path, &desc, &error));
+  EXPECT_NE(error.find(text_path), std::string::npos) << error;
+
+  const std::string glb_path = OutputPath("gltf_io_garbage.glb");
+  WriteText(glb_path, std::string("glTF\x02\0\0\0garbage!", 15));
+  EXPECT_FALSE(LoadRigDescFromGltfFile(glb_path, &desc, &error));
+  EXPECT_NE(error.find(glb_path), std::string::npos) << error;
+
+  EXPECT_FALSE(LoadRigDescFromGltfMemory(Bytes("{ not json"), &desc, &error));
+  EXPECT_NE(error.find("memory"), std::string::npos) << error;
+  EXPECT_FALSE(LoadRigDescFromGltfMemory({}, &desc, &error));
+}
+
+TEST(GltfIo, MemoryImportDoesNotReadExternalFiles) {
+  const std::string text = R"({
+    "asset": {"version": "2.0"},
+    "buffers": [{"uri": "gltf_io_external.bin", "byteLength": 4}],
+    "nodes": [{"name": "a"}]})";
+  RigDesc desc;
+  std::string error;
+  EXPECT_FALSE(LoadRigDescFromGltfMemory(Bytes(text), &desc, &error));
+  EXPECT_FALSE(error.empty());
+}
+
+// ---------------------------------------------------------------------------------------
+// Third-party files (shared/assets, see its README.md).
+
+std::optional<fs::path> AssetsDir() {
+  const char* environment = std::getenv("ENLIVEN_ASSETS_DIR");
+  for (const char* candidate :
+       {environment, static_cast<const char*>(ENLIVEN_ASSETS_DIR_DEFAULT)}) {
+    std::error_code ec;
+    if (candidate && *candidate && fs::is_directory(candidate, ec)) return fs::path(candidate);
+  }
+  return std::nullopt;
+}
+
+#define ENLIVEN_REQUIRE_ASSETS(dir)                                                        \
+  const std::optional<fs::path> dir = AssetsDir();                                         \
+  if (!dir)                                                                                \
+  GTEST_SKIP() << "third-party models not found: set ENLIVEN_ASSETS_DIR (environment) or " \
+                  "the CMake cache variable ENLIVEN_ASSETS_DIR to the shared/assets folder"
+
+Rig LoadAsset(const fs::path& path) {
+  RigDesc desc;
+  std::string error;
+  EXPECT_TRUE(LoadRigDescFromGltfFile(path.string(), &desc, &error)) << error;
+  return BuildRig(std::move(desc));
+}
+
+TEST(GltfIoAssets, RobotExpressiveHasHeadNeckAndFaceMorphs) {
+  ENLIVEN_REQUIRE_ASSETS(dir);
+  const Rig rig = LoadAsset(*dir / "RobotExpressive" / "RobotExpressive.glb");
+  EXPECT_EQ(rig.name(), "RobotExpressive");
+  const int32_t head = rig.FindBone("Head");
+  const int32_t neck = rig.FindBone("Neck");
+  ASSERT_GE(head, 0);
+  ASSERT_GE(neck, 0);
+  EXPECT_EQ(rig.bones()[head].parent, neck);
+  // The "Head" mesh node (a rigid child of the Head bone) is no joint, so takes no name.
+  EXPECT_EQ(rig.FindBone("Head_" + std::to_string(head)), -1);
+  EXPECT_GE(rig.bones().size(), 43u);
+  EXPECT_EQ(rig.morph_names().size(), 3u);
+  for (const char* morph : {"Angry", "Surprised", "Sad"}) EXPECT_GE(rig.FindMorph(morph), 0);
+}
+
+TEST(GltfIoAssets, AnimatedMorphSphereNamesTargetsFromAccessors) {
+  ENLIVEN_REQUIRE_ASSETS(dir);
+  const Rig rig = LoadAsset(*dir / "AnimatedMorphSphere" / "AnimatedMorphSphere.gltf");
+  ASSERT_EQ(rig.morph_names().size(), 2u);
+  EXPECT_EQ(rig.morph_names()[0], "Ship");
+  EXPECT_EQ(rig.morph_names()[1], "Blob");
+}
+
+TEST(GltfIoAssets, CesiumManUnnamedJointsGetUniqueNames) {
+  ENLIVEN_REQUIRE_ASSETS(dir);
+  const Rig rig = LoadAsset(*dir / "CesiumMan" / "CesiumMan.glb");
+  EXPECT_GE(rig.bones().size(), 19u);  // 19 joints plus their ancestors
+  for (const Bone& bone : rig.bones()) EXPECT_EQ(bone.name.rfind("node_", 0), 0u) << bone.name;
+  // Node 0 carries a matrix (Z-up to Y-up); its decomposition must be a valid rest.
+  EXPECT_GE(rig.FindBone("node_0"), 0);
+}
+
+TEST(GltfIoAssets, GodetteVrmHasFifteenFaceTargets) {
+  ENLIVEN_REQUIRE_ASSETS(dir);
+  const Rig rig = LoadAsset(*dir / "Godette_vrm" / "Godette_vrm_v4.vrm");
+  ASSERT_EQ(rig.morph_names().size(), 15u);
+  for (const char* morph : {"blink_left", "blink_right", "ah", "ih", "uu", "ee", "oh", "look_up",
+                            "look_down", "look_left", "look_right", "angled_eyebrows"})
+    EXPECT_GE(rig.FindMorph(morph), 0) << morph;
+  EXPECT_GE(rig.FindBone("head_Armature"), 0);
+  EXPECT_GE(rig.FindBone("neck_Armature"), 0);
+  EXPECT_GE(rig.bones().size(), 68u);
+}
+
+TEST(GltfIoAssets, MorphStressTestHasKeyNames) {
+  ENLIVEN_REQUIRE_ASSETS(dir);
+  const Rig rig = LoadAsset(*dir / "MorphStressTest" / "MorphStressTest.gltf");
+  ASSERT_EQ(rig.morph_names().size(), 8u);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(rig.morph_names()[i], "Key " + std::to_string(i + 1));
+}
+
+TEST(GltfIoAssets, OtherModelsLoadIntoValidRigs) {
+  ENLIVEN_REQUIRE_ASSETS(dir);
+  EXPECT_GE(LoadAsset(*dir / "Fox" / "Fox.glb").FindBone("b_Head_05"), 0);
+  // Two joints under the skinned mesh's own node, which joins as their ancestor.
+  const Rig simple = LoadAsset(*dir / "SimpleSkin" / "SimpleSkin.gltf");
+  ASSERT_EQ(simple.bones().size(), 3u);
+  EXPECT_EQ(simple.bones()[2].name, "node_2");
+  EXPECT_EQ(simple.bones()[2].parent, simple.FindBone("node_1"));
+  EXPECT_GT(LoadAsset(*dir / "debug_robot_vrm" / "debug_robot.vrm").bones().size(), 50u);
+}
+
+// ---------------------------------------------------------------------------------------
+// The Khronos glTF Validator, run on a baked file when node and the script are configured.
+
+std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
+
+TEST(GltfIoValidator, BakedFilesHaveNoErrors) {
+  std::vector<std::string> paths;
+  std::string error;
+  {
+    const Rig rig = BuildRig(MakeBoxRigDesc());
+    const Recording recording = MakeOneSecondRecording(rig);
+    paths.push_back(OutputPath("gltf_io_validator_box.glb"));
+    ASSERT_TRUE(WriteGlbFile(rig, &recording, paths.back(), &error)) << error;
+  }
+  {
+    const Rig rig = BuildRig(MakeTwoRootRigDesc());
+    Recording recording;  // one frame, bones only
+    recording.bones = {rig.FindBone("arm")};
+    recording.times = {0.25f};
+    recording.transforms = {rig.bones()[recording.bones[0]].rest};
+    paths.push_back(OutputPath("gltf_io_validator_two_roots.glb"));
+    ASSERT_TRUE(WriteGlbFile(rig, &recording, paths.back(), &error)) << error;
+  }
+
+  const char* node = std::getenv("ENLIVEN_NODE");
+  const char* script = std::getenv("ENLIVEN_GLTF_VALIDATOR");
+  if (!node || !*node || !script || !*script)
+    GTEST_SKIP() << "wrote " << paths[0] << " and " << paths[1]
+                 << "; set ENLIVEN_NODE (node executable) and ENLIVEN_GLTF_VALIDATOR "
+                    "(tests/tools/validate_gltf.mjs), and ENLIVEN_GLTF_VALIDATOR_MODULES or "
+                    "NODE_PATH (the folder holding gltf-validator) to validate them";
+  const char* modules = std::getenv("ENLIVEN_GLTF_VALIDATOR_MODULES");
+  for (const std::string& path : paths) {
+    std::string command = Quoted(node) + " " + Quoted(script);
+    if (modules && *modules) command += " --modules " + Quoted(modules);
+    command += " " + Quoted(path);
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  }
+}
+
+}  // namespace
+}  // namespace enliven::animation
