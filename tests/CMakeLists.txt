@@ -15,10 +15,27 @@ function(enliven_test_binary name dir lib)
     ENLIVEN_ASSETS_DIR_DEFAULT="${ENLIVEN_ASSETS_DIR}"
     ENLIVEN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
     ENLIVEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "${ENLIVEN_TEST_ENVIRONMENT}")
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
+
+# The Khronos glTF validator runs under node from <build>/tools (scripts/install-deps.sh
+# puts it there). Without node or the validator the tests that need it skip and say so.
+find_program(ENLIVEN_NODE_EXECUTABLE node)
+set(ENLIVEN_GLTF_VALIDATOR_MODULES "${PROJECT_BINARY_DIR}/tools" CACHE PATH
+    "Folder holding node_modules/gltf-validator")
+set(ENLIVEN_GLTF_VALIDATOR_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs")
+set(ENLIVEN_TEST_ENVIRONMENT "")
+if(ENLIVEN_NODE_EXECUTABLE AND EXISTS "${ENLIVEN_GLTF_VALIDATOR_MODULES}/node_modules/gltf-validator")
+  set(ENLIVEN_TEST_ENVIRONMENT
+    "ENLIVEN_NODE=${ENLIVEN_NODE_EXECUTABLE};ENLIVEN_GLTF_VALIDATOR=${ENLIVEN_GLTF_VALIDATOR_SCRIPT};ENLIVEN_GLTF_VALIDATOR_MODULES=${ENLIVEN_GLTF_VALIDATOR_MODULES}")
+  set(ENLIVEN_HAVE_VALIDATOR ON PARENT_SCOPE)
+  set(ENLIVEN_HAVE_VALIDATOR ON)
+else()
+  message(STATUS "glTF validator not found: the validator tests will skip")
+endif()
 enliven_test_binary(animation_tests animation enliven_animation)
 # The gltf tests reach the importer/exporter and private helpers of the animation lib.
 target_include_directories(animation_tests PRIVATE ${PROJECT_SOURCE_DIR}/animation/src)
@@ -30,4 +47,15 @@ add_subdirectory(c_api)
 if(ENLIVEN_BUILD_BENCHMARKS)
   find_package(benchmark CONFIG REQUIRED)
   add_subdirectory(benchmarks)
+endif()
+
+# The demo is part of the suite: in its no-output mode its summary must be in the human
+# range (it exits non-zero otherwise), and its bake must pass the glTF validator.
+if(TARGET enliven_demo)
+  add_test(NAME demo.summary COMMAND enliven_demo --no-output --seconds 300)
+  if(ENLIVEN_HAVE_VALIDATOR)
+    set(_demo_out ${CMAKE_CURRENT_BINARY_DIR}/output/demo)
+    add_test(NAME demo.bake_passes_gltf_validator
+      COMMAND sh -c "\"$<TARGET_FILE:enliven_demo>\" --seconds 20 --out-dir \"${_demo_out}\" && \"${ENLIVEN_NODE_EXECUTABLE}\" \"${ENLIVEN_GLTF_VALIDATOR_SCRIPT}\" --modules \"${ENLIVEN_GLTF_VALIDATOR_MODULES}\" \"${_demo_out}/enliven_demo.glb\"")
+  endif()
 endif()

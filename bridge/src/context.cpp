@@ -1,2 +1,46 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
+#include "context.h"
+
+namespace {
+constexpr uint32_t kRigSlotBits = 16;
+constexpr uint32_t kRigSlotMask = (1u << kRigSlotBits) - 1;
+}  // namespace
+
+enl_context::enl_context(const enl_context_desc& desc, uint32_t max_characters)
+    : hooks{desc.allocator},
+      logger(desc.logger),
+      max_rigs(desc.max_rigs),
+      rigs(enliven::bridge::HookAllocator<RigSlot>(&hooks)),
+      characters(&hooks, max_characters) {
+  rigs.reserve(max_rigs);
+}
+
+const std::shared_ptr<const enliven::bridge::RigEntry>* enl_context::FindRig(enl_rig rig) const {
+  const uint32_t slot_plus_one = rig.id & kRigSlotMask;
+  if (slot_plus_one == 0 || slot_plus_one > rigs.size()) return nullptr;
+  const RigSlot& s = rigs[slot_plus_one - 1];
+  if (!s.rig || s.generation != (rig.id >> kRigSlotBits)) return nullptr;
+  return &s.rig;
+}
+
+uint32_t enl_context::AddRig(std::shared_ptr<const enliven::bridge::RigEntry> rig) {
+  uint32_t slot = 0;
+  while (slot < rigs.size() && rigs[slot].rig) ++slot;
+  if (slot == rigs.size()) {
+    if (rigs.size() >= max_rigs) return 0;
+    rigs.push_back(RigSlot{});
+  }
+  rigs[slot].rig = std::move(rig);
+  return (rigs[slot].generation << kRigSlotBits) | (slot + 1);
+}
+
+void enl_context::RemoveRig(enl_rig rig) {
+  RigSlot& s = rigs[(rig.id & kRigSlotMask) - 1];
+  s.rig.reset();
+  s.generation = (s.generation + 1) & 0xFFFFu;
+}
+
+void enl_context::Log(enl_log_level level, const char* message) const {
+  if (logger.log) logger.log(level, message, logger.user_data);
+}

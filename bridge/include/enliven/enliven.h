@@ -1,0 +1,358 @@
+/* SPDX-FileCopyrightText: 2026 Enliven contributors
+ * SPDX-License-Identifier: MIT */
+#ifndef ENLIVEN_ENLIVEN_H
+#define ENLIVEN_ENLIVEN_H
+
+/*
+ * Enliven: the game AI's state in, a living face and body out, every frame.
+ *
+ * A context owns rigs and characters. A rig describes a skeleton and its morph targets
+ * (the built-in character, or a glTF file). A character is one living instance on a rig,
+ * with its own seed. Each frame the game calls an update, then reads each character's
+ * pose: one weight per morph target of the rig, and the local transforms of the bones
+ * Enliven drives. docs/c_api.md is the tour; every function below says its rules.
+ *
+ * Conventions
+ * - Every fallible call returns enl_result. ENL_OK is 0. On failure nothing is changed
+ *   and enl_last_error() on the same thread says why (it never signals failure itself).
+ * - Outputs are written only on success.
+ * - Seconds, metres; rotations are unit quaternions (x, y, z, w); glTF axes (+Y up, the
+ *   character faces +Z; "left" is the character's own left).
+ * - Thread safety: a context is not locked. Calls on one context must not overlap, with
+ *   two exceptions: enl_context_update_range() on disjoint ranges may run on several
+ *   threads at once, and the read-only queries (enl_character_get_*, *_count, *_name) may
+ *   run on any threads while no call that changes the context runs. Different contexts
+ *   are independent. enl_last_error() is per thread.
+ * - Handles (enl_rig, enl_character) carry a generation: a handle used after its destroy
+ *   is refused with ENL_ERROR_INVALID_HANDLE, never a crash. The zero handle is invalid.
+ */
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(ENL_SHARED)
+#if defined(_WIN32)
+#if defined(ENL_BUILDING_LIBRARY)
+#define ENL_API __declspec(dllexport)
+#else
+#define ENL_API __declspec(dllimport)
+#endif
+#else
+#define ENL_API __attribute__((visibility("default")))
+#endif
+#else
+#define ENL_API
+#endif
+
+/* ---- Version ---------------------------------------------------------------------- */
+
+#define ENL_VERSION_MAJOR 0
+#define ENL_VERSION_MINOR 1
+#define ENL_VERSION_PATCH 0
+/** The version as one number: major * 10000 + minor * 100 + patch. */
+#define ENL_VERSION (ENL_VERSION_MAJOR * 10000 + ENL_VERSION_MINOR * 100 + ENL_VERSION_PATCH)
+
+/** The library's version as ENL_VERSION computes it; compare with the header's macro to
+ * catch a header/library mismatch. Thread safe. */
+ENL_API uint32_t enl_version(void);
+/** The library's version as "major.minor.patch". Static storage. Thread safe. */
+ENL_API const char* enl_version_string(void);
+
+/* ---- Results and errors ----------------------------------------------------------- */
+
+typedef enum enl_result {
+  ENL_OK = 0,
+  ENL_ERROR_INVALID_ARGUMENT = 1, /**< NULL pointer, NaN, out-of-range value, bad enum. */
+  ENL_ERROR_INVALID_HANDLE = 2,   /**< Zero, destroyed or foreign handle. */
+  ENL_ERROR_BUFFER_TOO_SMALL = 3, /**< The output array is shorter than needed. */
+  ENL_ERROR_OUT_OF_MEMORY = 4,    /**< The allocator failed. */
+  ENL_ERROR_CAPACITY = 5,         /**< The context's max_characters or max_rigs is reached. */
+  ENL_ERROR_IO = 6,               /**< A file could not be read or written. */
+  ENL_ERROR_INVALID_DATA = 7,     /**< A file was read but its content is not usable. */
+  ENL_ERROR_UNSUPPORTED = 8,      /**< Valid, but not something Enliven does (yet). */
+  ENL_RESULT_COUNT_
+} enl_result;
+
+/** A short English name for `result`, e.g. "invalid argument". Never NULL (unknown values
+ * give "unknown result"). Static storage. Thread safe. */
+ENL_API const char* enl_result_string(enl_result result);
+
+/** The message of the last failed call on this thread (it names the function and what
+ * was wrong), or "" if none failed yet. Valid until the next Enliven call on this thread.
+ * Successful calls do not clear it. Thread safe (per-thread storage). */
+ENL_API const char* enl_last_error(void);
+
+/* ---- Allocation and logging hooks ------------------------------------------------- */
+
+/** Memory hooks. Enliven allocates only in create/destroy/load/record calls, never in
+ * updates or queries. `alloc` returns memory aligned to at least 16 bytes, or NULL. */
+typedef struct enl_allocator {
+  void* (*alloc)(size_t size, void* user_data);
+  void (*free)(void* ptr, void* user_data);
+  void* user_data;
+} enl_allocator;
+
+typedef enum enl_log_level {
+  ENL_LOG_ERROR = 0,
+  ENL_LOG_WARNING = 1,
+  ENL_LOG_INFO = 2
+} enl_log_level;
+
+/** Called from the thread that made the call, never from update. */
+typedef struct enl_logger {
+  void (*log)(enl_log_level level, const char* message, void* user_data);
+  void* user_data;
+} enl_logger;
+
+/* ---- Context ---------------------------------------------------------------------- */
+
+typedef struct enl_context enl_context;
+
+/** Zero means default for every field. */
+typedef struct enl_context_desc {
+  uint32_t max_characters; /**< Characters alive at once. Default 1024. [Limit: 1..1048576] */
+  uint32_t max_rigs;       /**< Rigs alive at once. Default 64. [Limit: 1..65536] */
+  enl_allocator allocator; /**< Both functions NULL: malloc/free. Set both or neither. */
+  enl_logger logger;       /**< NULL log: errors go only to enl_last_error(). */
+} enl_context_desc;
+
+/** Creates a context. All of its memory for characters is reserved here, so that
+ * creating characters later allocates only their pose buffers.
+ * @param desc NULL or a desc; zero fields mean default.
+ * @param out_context receives the context; the caller destroys it.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_OUT_OF_MEMORY. */
+ENL_API enl_result enl_context_create(const enl_context_desc* desc, enl_context** out_context);
+
+/** Destroys a context with all its rigs, characters and their buffers. NULL is a no-op.
+ * Pointers obtained from it become invalid. Not thread safe with other calls on it. */
+ENL_API void enl_context_destroy(enl_context* context);
+
+/* ---- Rigs ------------------------------------------------------------------------- */
+
+/** A rig handle, valid within the context that made it. */
+typedef struct enl_rig {
+  uint32_t id;
+} enl_rig;
+
+/** Creates the built-in character's rig: a stylized head and upper body with the
+ * canonical skeleton and the 52 ARKit morph targets. Needs no file.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_CAPACITY, ENL_ERROR_OUT_OF_MEMORY. */
+ENL_API enl_result enl_rig_create_builtin(enl_context* context, enl_rig* out_rig);
+
+/** Loads a rig from a glTF 2.0 file (.gltf with its buffers, or .glb; VRM files are .glb).
+ * Bones are the skin joints with their ancestors (all nodes when there is no skin);
+ * morph targets are named by mesh.extras.targetNames or accessor names.
+ * @param path UTF-8 path. The file is read during the call only.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_IO, ENL_ERROR_INVALID_DATA,
+ *   ENL_ERROR_UNSUPPORTED (e.g. a required extension), ENL_ERROR_CAPACITY. */
+ENL_API enl_result enl_rig_create_from_file(enl_context* context, const char* path,
+                                            enl_rig* out_rig);
+
+/** Destroys the handle. Characters made on the rig keep it alive until they go.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE. */
+ENL_API enl_result enl_rig_destroy(enl_context* context, enl_rig rig);
+
+/** Counts of the rig's morph targets and bones. */
+ENL_API enl_result enl_rig_get_counts(const enl_context* context, enl_rig rig,
+                                      uint32_t* out_morph_count, uint32_t* out_bone_count);
+
+/* ---- Characters ------------------------------------------------------------------- */
+
+/** A character handle, valid within the context that made it. */
+typedef struct enl_character {
+  uint32_t id;
+} enl_character;
+
+/** Zero means default for every field but `rig`. */
+typedef struct enl_character_desc {
+  enl_rig rig;               /**< Required. */
+  uint64_t seed;             /**< 0: derived from the context's creation count, so each
+                                  character differs yet a replay of the same calls
+                                  repeats them. Same seed + same calls = same pose bits. */
+  float blink_rate_per_min;  /**< Mean spontaneous blinks per minute at rest. 0: 15.
+                                  [Limit: 0..60; negative refused] */
+} enl_character_desc;
+
+/** Creates a character on a rig and binds Enliven's channels to the rig's morph targets
+ * and bones by name, once. Its pose starts at rest (all weights 0).
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE (rig),
+ *   ENL_ERROR_CAPACITY, ENL_ERROR_OUT_OF_MEMORY. */
+ENL_API enl_result enl_character_create(enl_context* context, const enl_character_desc* desc,
+                                        enl_character* out_character);
+
+/** Destroys a character and frees its pose buffers.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE. */
+ENL_API enl_result enl_character_destroy(enl_context* context, enl_character character);
+
+/** Number of live characters; with enl_context_update_range() it lets a job system split
+ * the context's characters into ranges [0, count). Destroying a character reorders the
+ * range. */
+ENL_API enl_result enl_context_get_character_count(const enl_context* context,
+                                                   uint32_t* out_count);
+
+/* ---- Update ----------------------------------------------------------------------- */
+
+/** The largest dt accepted, in seconds. Longer frames are refused as a caller bug. */
+#define ENL_MAX_DT 60.0f
+
+/** Advances one character by `dt` seconds and writes its pose. Never allocates, locks or
+ * throws. dt = 0 re-evaluates the pose without advancing time. A long dt (a hitch or a
+ * pause) is integrated as at most 0.1 s of motion: a blink in progress finishes over the
+ * next frames rather than popping, and missed blinks are not caught up.
+ * @param dt seconds. [Limit: 0..ENL_MAX_DT, finite]
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE. */
+ENL_API enl_result enl_character_update(enl_context* context, enl_character character,
+                                        float dt);
+
+/** Advances every live character by `dt`, in one pass over flat arrays (the fast path).
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT. */
+ENL_API enl_result enl_context_update(enl_context* context, float dt);
+
+/** Advances the characters with dense indices [first, first + count) of the context.
+ * Disjoint ranges may run concurrently on different threads; the result is bit-identical
+ * to one enl_context_update() call.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (range past the character count, bad dt). */
+ENL_API enl_result enl_context_update_range(enl_context* context, uint32_t first,
+                                            uint32_t count, float dt);
+
+/** Advances the listed characters by `dt`. All handles are checked first: if any is
+ * invalid, none is updated.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE. */
+ENL_API enl_result enl_update_characters(enl_context* context,
+                                         const enl_character* characters, uint32_t count,
+                                         float dt);
+
+/* ---- Reading the pose ------------------------------------------------------------- */
+
+/** Number of morph weights in the character's pose (the rig's morph-target count). */
+ENL_API enl_result enl_character_get_morph_count(const enl_context* context,
+                                                 enl_character character,
+                                                 uint32_t* out_count);
+
+/** Name of morph target `index`: the rig's own spelling. The string lives as long as
+ * the rig. @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (index out of range), ... */
+ENL_API enl_result enl_character_get_morph_name(const enl_context* context,
+                                                enl_character character, uint32_t index,
+                                                const char** out_name);
+
+/** Copies the pose's morph weights, one per morph target of the rig in rig order, each in
+ * [0, 1]. Targets Enliven does not drive are 0.
+ * @param out_weights array of `capacity` floats.
+ * @return ENL_OK, ENL_ERROR_BUFFER_TOO_SMALL (capacity < morph count), ... */
+ENL_API enl_result enl_character_get_morph_weights(const enl_context* context,
+                                                   enl_character character,
+                                                   float* out_weights, uint32_t capacity);
+
+/** One driven bone's pose. */
+typedef struct enl_bone_pose {
+  uint32_t bone_index;   /**< Index of the bone in the rig (enl_character_get_bone_name). */
+  float translation[3];  /**< Parent space, metres. */
+  float rotation[4];     /**< Parent space, unit quaternion x, y, z, w. */
+  float scale[3];
+} enl_bone_pose;
+
+/** Which transform enl_character_get_bone_poses() writes. */
+typedef enum enl_bone_space {
+  /** The full local transform (rest combined with Enliven's motion): set it as the
+   * bone's local transform when the engine has no animation of its own on that bone. */
+  ENL_BONE_SPACE_LOCAL = 0,
+  /** Enliven's motion only, as an offset from rest: local = rest * offset (translation
+   * added, rotation applied after rest, scale multiplied). Layer it onto the engine's
+   * own animation this way. */
+  ENL_BONE_SPACE_OFFSET = 1
+} enl_bone_space;
+
+/** Number of bones the character's pose drives (the canonical roles the rig binds). */
+ENL_API enl_result enl_character_get_bone_count(const enl_context* context,
+                                                enl_character character,
+                                                uint32_t* out_count);
+
+/** Name of driven bone `index` (0..bone count - 1), as the rig spells it. */
+ENL_API enl_result enl_character_get_bone_name(const enl_context* context,
+                                               enl_character character, uint32_t index,
+                                               const char** out_name);
+
+/** Copies the driven bones' poses in the space asked for.
+ * @return ENL_OK, ENL_ERROR_BUFFER_TOO_SMALL, ENL_ERROR_INVALID_ARGUMENT (bad space), ... */
+ENL_API enl_result enl_character_get_bone_poses(const enl_context* context,
+                                                enl_character character,
+                                                enl_bone_space space,
+                                                enl_bone_pose* out_poses, uint32_t capacity);
+
+/** Seconds of simulated time the character has lived (the sum of its dts). */
+ENL_API enl_result enl_character_get_time(const enl_context* context, enl_character character,
+                                          double* out_seconds);
+
+/* ---- Blinking --------------------------------------------------------------------- */
+
+typedef enum enl_eye { ENL_EYE_LEFT = 0, ENL_EYE_RIGHT = 1 } enl_eye;
+
+/** Blinks both eyes now, or right after the blink in progress. Resets the wait for the
+ * next spontaneous blink. @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ..._HANDLE. */
+ENL_API enl_result enl_character_request_blink(enl_context* context, enl_character character);
+
+/** Winks one eye: closes it, holds it closed for `hold_seconds`, reopens it. The other
+ * eye goes on blinking. A second wink while the first is closed extends it.
+ * @param hold_seconds [Limit: 0..60]
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE. */
+ENL_API enl_result enl_character_request_wink(enl_context* context, enl_character character,
+                                              enl_eye eye, float hold_seconds);
+
+/** Sets the character's base spontaneous blink rate (the mood layer scales it, e.g. in
+ * conversation). 0 stops spontaneous blinks. [Limit: 0..60 per minute]
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE. */
+ENL_API enl_result enl_character_set_blink_rate(enl_context* context, enl_character character,
+                                                float blinks_per_minute);
+
+/* ---- AI state --------------------------------------------------------------------- */
+
+typedef enum enl_conversation_mode {
+  ENL_CONVERSATION_IDLE = 0,
+  ENL_CONVERSATION_LISTENING = 1,
+  ENL_CONVERSATION_SPEAKING = 2 /**< Blinks about 1.5x as often (Bentivoglio 1997). */
+} enl_conversation_mode;
+
+/** Sets what the character is doing in a conversation.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (unknown mode), ENL_ERROR_INVALID_HANDLE. */
+ENL_API enl_result enl_character_set_conversation_mode(enl_context* context,
+                                                       enl_character character,
+                                                       enl_conversation_mode mode);
+
+/* ---- Recording and baking --------------------------------------------------------- */
+
+typedef struct enl_recorder enl_recorder;
+
+/** Starts recording a character's poses for a bake. Recording allocates as it grows; it
+ * is a tool for demos and tests, not for shipping frames.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE, ..._OUT_OF_MEMORY. */
+ENL_API enl_result enl_recorder_create(enl_context* context, enl_character character,
+                                       enl_recorder** out_recorder);
+
+/** Appends the character's current pose, stamped with its time (enl_character_get_time).
+ * A frame with the same time as the last one is skipped.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE (character gone). */
+ENL_API enl_result enl_recorder_capture(enl_recorder* recorder);
+
+/** Number of frames captured so far. */
+ENL_API enl_result enl_recorder_get_frame_count(const enl_recorder* recorder,
+                                                uint32_t* out_count);
+
+/** Writes the recording as an animated binary glTF (.glb): the rig's mesh, skeleton and
+ * morph targets, and one animation whose channels carry the morph weights and the driven
+ * bones' transforms. The rig must carry geometry (the built-in one does).
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_UNSUPPORTED (rig without mesh),
+ *   ENL_ERROR_IO. */
+ENL_API enl_result enl_recorder_write_glb(const enl_recorder* recorder, const char* path);
+
+/** Destroys a recorder. NULL is a no-op. Destroy recorders before their context. */
+ENL_API void enl_recorder_destroy(enl_recorder* recorder);
+
+#ifdef __cplusplus
+} /* extern "C" */
+#endif
+
+#endif /* ENLIVEN_ENLIVEN_H */

@@ -1,0 +1,46 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Argument checks shared by the C API files. Each returns ENL_OK or the failing result
+// with the last-error message already set, naming the function.
+
+#include <cmath>
+
+#include "context.h"
+#include "last_error.h"
+
+namespace enliven::bridge {
+
+inline enl_result CheckContext(const enl_context* context, const char* fn) {
+  return context ? ENL_OK : Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: context is NULL", fn);
+}
+
+inline enl_result CheckPointer(const void* p, const char* what, const char* fn) {
+  return p ? ENL_OK : Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: %s is NULL", fn, what);
+}
+
+inline enl_result CheckDt(float dt, const char* fn) {
+  if (!std::isfinite(dt) || dt < 0.0f || dt > ENL_MAX_DT)
+    return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: dt %g is not in [0, %g] seconds", fn,
+                static_cast<double>(dt), static_cast<double>(ENL_MAX_DT));
+  return ENL_OK;
+}
+
+/// Resolves a character handle to its dense index.
+inline enl_result ResolveCharacter(const enl_context* context, enl_character c, const char* fn,
+                                   uint32_t* dense) {
+  if (enl_result r = CheckContext(context, fn); r != ENL_OK) return r;
+  *dense = context->characters.Resolve(c.id);
+  if (*dense == CharacterPool::kInvalid)
+    return Fail(ENL_ERROR_INVALID_HANDLE, "%s: character handle 0x%08x is not alive", fn, c.id);
+  return ENL_OK;
+}
+
+}  // namespace enliven::bridge
+
+#define ENL_TRY(expr)                             \
+  do {                                            \
+    if (const enl_result r_ = (expr); r_ != ENL_OK) \
+      return r_;                                  \
+  } while (0)

@@ -1,0 +1,358 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+// Bad input to every C API function returns an error code and a message, never a crash;
+// handles, buffers and hooks behave as the header says.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "support/character_fixture.h"
+
+namespace enliven::test {
+namespace {
+
+constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// An out-of-range enum value, as a C caller can pass one.
+template <typename E>
+E BadEnum(int value) {
+  return static_cast<E>(value);
+}
+
+#define EXPECT_FAILS(call, code)                                              \
+  do {                                                                        \
+    EXPECT_EQ((call), (code));                                                \
+    EXPECT_STRNE(enl_last_error(), "") << "no message for " #call;            \
+  } while (0)
+
+TEST(CApi, VersionAndResultStrings) {
+  EXPECT_EQ(enl_version(), static_cast<uint32_t>(ENL_VERSION));
+  EXPECT_STREQ(enl_version_string(), "0.1.0");
+  for (int r = 0; r < ENL_RESULT_COUNT_; ++r)
+    EXPECT_STRNE(enl_result_string(static_cast<enl_result>(r)), "unknown result");
+  EXPECT_STREQ(enl_result_string(BadEnum<enl_result>(999)), "unknown result");
+  EXPECT_STREQ(enl_result_string(BadEnum<enl_result>(-1)), "unknown result");
+}
+
+TEST(CApi, ContextCreateRejectsBadArguments) {
+  EXPECT_FAILS(enl_context_create(nullptr, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  enl_context* ctx = nullptr;
+  enl_context_desc desc{};
+  desc.allocator.alloc = [](size_t n, void*) { return std::malloc(n); };
+  EXPECT_FAILS(enl_context_create(&desc, &ctx), ENL_ERROR_INVALID_ARGUMENT);
+  desc = {};
+  desc.max_characters = 1u << 21;
+  EXPECT_FAILS(enl_context_create(&desc, &ctx), ENL_ERROR_INVALID_ARGUMENT);
+  desc = {};
+  desc.max_rigs = 70000;
+  EXPECT_FAILS(enl_context_create(&desc, &ctx), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(ctx, nullptr);
+  ASSERT_EQ(enl_context_create(nullptr, &ctx), ENL_OK);  // NULL desc: defaults
+  enl_context_destroy(ctx);
+  enl_context_destroy(nullptr);  // no-op
+}
+
+TEST(CApi, FailingAllocatorReportsOutOfMemory) {
+  enl_context_desc desc{};
+  desc.allocator.alloc = [](size_t, void*) -> void* { return nullptr; };
+  desc.allocator.free = [](void*, void*) {};
+  enl_context* ctx = nullptr;
+  EXPECT_FAILS(enl_context_create(&desc, &ctx), ENL_ERROR_OUT_OF_MEMORY);
+}
+
+struct Counting {
+  int64_t live = 0, total = 0;
+};
+
+TEST(CApi, AllocatorHooksSeeEveryAllocationAndNoneInUpdate) {
+  Counting counts;
+  enl_context_desc desc{};
+  desc.allocator.alloc = [](size_t n, void* u) {
+    auto* c = static_cast<Counting*>(u);
+    ++c->live;
+    ++c->total;
+    return std::malloc(n);
+  };
+  desc.allocator.free = [](void* p, void* u) {
+    --static_cast<Counting*>(u)->live;
+    std::free(p);
+  };
+  desc.allocator.user_data = &counts;
+  enl_context* ctx = nullptr;
+  ASSERT_EQ(enl_context_create(&desc, &ctx), ENL_OK);
+  enl_rig rig{};
+  ASSERT_EQ(enl_rig_create_builtin(ctx, &rig), ENL_OK);
+  enl_character_desc cd{};
+  cd.rig = rig;
+  enl_character c{};
+  ASSERT_EQ(enl_character_create(ctx, &cd, &c), ENL_OK);
+  const int64_t before = counts.total;
+  for (int i = 0; i < 1000; ++i) ASSERT_EQ(enl_context_update(ctx, 0.016f), ENL_OK);
+  EXPECT_EQ(counts.total, before);  // updates never allocate
+  enl_context_destroy(ctx);
+  EXPECT_EQ(counts.live, 0);  // everything given back
+}
+
+class CApiCharacter : public ::testing::Test {
+ protected:
+  CharacterFixture f;
+  enl_character c = f.Create(1);
+  enl_context* ctx = f.context();
+  enl_character dead{};
+
+  void SetUp() override {
+    dead = f.Create(2);
+    ASSERT_EQ(enl_character_destroy(ctx, dead), ENL_OK);
+  }
+};
+
+TEST_F(CApiCharacter, RigFunctionsRejectBadInput) {
+  enl_rig rig{};
+  EXPECT_FAILS(enl_rig_create_builtin(nullptr, &rig), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_rig_create_builtin(ctx, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_rig_create_from_file(nullptr, "x.glb", &rig), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_rig_create_from_file(ctx, nullptr, &rig), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_rig_create_from_file(ctx, "x.glb", nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_rig_create_from_file(ctx, "/nonexistent/x.glb", &rig), ENL_ERROR_IO);
+  EXPECT_NE(std::string(enl_last_error()).find("/nonexistent/x.glb"), std::string::npos);
+  const std::string garbage = std::string(ENLIVEN_TEST_OUTPUT_DIR) + "/garbage.glb";
+  if (std::FILE* fp = std::fopen(garbage.c_str(), "wb")) {
+    std::fputs("this is not a gltf file", fp);
+    std::fclose(fp);
+  }
+  EXPECT_FAILS(enl_rig_create_from_file(ctx, garbage.c_str(), &rig), ENL_ERROR_INVALID_DATA);
+  EXPECT_FAILS(enl_rig_destroy(nullptr, f.rig()), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_rig_destroy(ctx, enl_rig{0}), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_FAILS(enl_rig_destroy(ctx, enl_rig{12345}), ENL_ERROR_INVALID_HANDLE);
+  uint32_t m = 0, b = 0;
+  EXPECT_FAILS(enl_rig_get_counts(nullptr, f.rig(), &m, &b), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_rig_get_counts(ctx, f.rig(), nullptr, &b), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_rig_get_counts(ctx, f.rig(), &m, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_rig_get_counts(ctx, enl_rig{0}, &m, &b), ENL_ERROR_INVALID_HANDLE);
+  ASSERT_EQ(enl_rig_get_counts(ctx, f.rig(), &m, &b), ENL_OK);
+  EXPECT_GE(m, 52u);
+  EXPECT_GE(b, 38u);  // one per bone role
+}
+
+TEST_F(CApiCharacter, DestroyedRigKeepsItsCharactersAlive) {
+  enl_rig rig{};
+  ASSERT_EQ(enl_rig_create_builtin(ctx, &rig), ENL_OK);
+  enl_character_desc desc{};
+  desc.rig = rig;
+  enl_character ch{};
+  ASSERT_EQ(enl_character_create(ctx, &desc, &ch), ENL_OK);
+  ASSERT_EQ(enl_rig_destroy(ctx, rig), ENL_OK);
+  EXPECT_FAILS(enl_rig_destroy(ctx, rig), ENL_ERROR_INVALID_HANDLE);  // stale
+  EXPECT_FAILS(enl_character_create(ctx, &desc, &ch), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_EQ(enl_character_update(ctx, ch, 0.1f), ENL_OK);
+  const char* name = nullptr;
+  EXPECT_EQ(enl_character_get_morph_name(ctx, ch, 0, &name), ENL_OK);
+  EXPECT_STREQ(name, "eyeBlinkLeft");
+}
+
+TEST_F(CApiCharacter, CreateRejectsBadInput) {
+  enl_character out{};
+  enl_character_desc desc{};
+  desc.rig = f.rig();
+  EXPECT_FAILS(enl_character_create(nullptr, &desc, &out), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_create(ctx, nullptr, &out), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_create(ctx, &desc, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  desc.rig = enl_rig{0};
+  EXPECT_FAILS(enl_character_create(ctx, &desc, &out), ENL_ERROR_INVALID_HANDLE);
+  desc.rig = f.rig();
+  for (float bad : {-1.0f, kNan, kInf, 61.0f}) {
+    desc.blink_rate_per_min = bad;
+    EXPECT_FAILS(enl_character_create(ctx, &desc, &out), ENL_ERROR_INVALID_ARGUMENT);
+  }
+}
+
+TEST_F(CApiCharacter, CapacityIsEnforced) {
+  CharacterFixture small(2);
+  small.Create(1);
+  small.Create(2);
+  enl_character_desc desc{};
+  desc.rig = small.rig();
+  enl_character out{};
+  EXPECT_FAILS(enl_character_create(small.context(), &desc, &out), ENL_ERROR_CAPACITY);
+}
+
+TEST_F(CApiCharacter, UpdatesRejectBadDtAndHandles) {
+  for (float bad : {-0.001f, kNan, kInf, -kInf, ENL_MAX_DT + 1.0f}) {
+    EXPECT_FAILS(enl_character_update(ctx, c, bad), ENL_ERROR_INVALID_ARGUMENT);
+    EXPECT_FAILS(enl_context_update(ctx, bad), ENL_ERROR_INVALID_ARGUMENT);
+    EXPECT_FAILS(enl_context_update_range(ctx, 0, 1, bad), ENL_ERROR_INVALID_ARGUMENT);
+    EXPECT_FAILS(enl_update_characters(ctx, &c, 1, bad), ENL_ERROR_INVALID_ARGUMENT);
+  }
+  EXPECT_FAILS(enl_character_update(nullptr, c, 0.1f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_update(ctx, dead, 0.1f), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_FAILS(enl_character_update(ctx, enl_character{0}, 0.1f), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_FAILS(enl_character_update(ctx, enl_character{0xFFFFFFFFu}, 0.1f),
+               ENL_ERROR_INVALID_HANDLE);
+  EXPECT_FAILS(enl_context_update(nullptr, 0.1f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_context_update_range(nullptr, 0, 1, 0.1f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_context_update_range(ctx, 0, 2, 0.1f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_context_update_range(ctx, 2, 0, 0.1f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_context_update_range(ctx, 0xFFFFFFFFu, 2, 0.1f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(enl_context_update_range(ctx, 1, 0, 0.1f), ENL_OK);
+  EXPECT_FAILS(enl_update_characters(nullptr, &c, 1, 0.1f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_update_characters(ctx, nullptr, 1, 0.1f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(enl_update_characters(ctx, nullptr, 0, 0.1f), ENL_OK);
+  // One bad handle in a batch: nothing is updated.
+  const enl_character both[2] = {c, dead};
+  double t0 = 0, t1 = 0;
+  enl_character_get_time(ctx, c, &t0);
+  EXPECT_FAILS(enl_update_characters(ctx, both, 2, 0.1f), ENL_ERROR_INVALID_HANDLE);
+  enl_character_get_time(ctx, c, &t1);
+  EXPECT_EQ(t0, t1);
+  EXPECT_EQ(enl_character_update(ctx, c, ENL_MAX_DT), ENL_OK);  // the limit itself is fine
+}
+
+TEST_F(CApiCharacter, PoseQueriesRejectBadInput) {
+  uint32_t n = 0;
+  const char* name = nullptr;
+  float w[64];
+  enl_bone_pose bones[64];
+  double t = 0;
+  EXPECT_FAILS(enl_character_get_morph_count(nullptr, c, &n), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_morph_count(ctx, c, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_morph_count(ctx, dead, &n), ENL_ERROR_INVALID_HANDLE);
+  ASSERT_EQ(enl_character_get_morph_count(ctx, c, &n), ENL_OK);
+  EXPECT_FAILS(enl_character_get_morph_name(nullptr, c, 0, &name), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_morph_name(ctx, c, 0, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_morph_name(ctx, c, n, &name), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_morph_name(ctx, dead, 0, &name), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_FAILS(enl_character_get_morph_weights(nullptr, c, w, 64), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_morph_weights(ctx, c, nullptr, 64), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_morph_weights(ctx, c, w, n - 1), ENL_ERROR_BUFFER_TOO_SMALL);
+  EXPECT_FAILS(enl_character_get_morph_weights(ctx, dead, w, 64), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_FAILS(enl_character_get_bone_count(nullptr, c, &n), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_bone_count(ctx, c, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_bone_count(ctx, dead, &n), ENL_ERROR_INVALID_HANDLE);
+  ASSERT_EQ(enl_character_get_bone_count(ctx, c, &n), ENL_OK);
+  ASSERT_GT(n, 0u);
+  EXPECT_FAILS(enl_character_get_bone_name(nullptr, c, 0, &name), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_bone_name(ctx, c, 0, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_bone_name(ctx, c, n, &name), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_bone_name(ctx, dead, 0, &name), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_FAILS(enl_character_get_bone_poses(nullptr, c, ENL_BONE_SPACE_LOCAL, bones, 64),
+               ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_bone_poses(ctx, c, ENL_BONE_SPACE_LOCAL, nullptr, 64),
+               ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_bone_poses(ctx, c, ENL_BONE_SPACE_LOCAL, bones, n - 1),
+               ENL_ERROR_BUFFER_TOO_SMALL);
+  EXPECT_FAILS(enl_character_get_bone_poses(ctx, c, BadEnum<enl_bone_space>(7), bones, 64),
+               ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_bone_poses(ctx, dead, ENL_BONE_SPACE_LOCAL, bones, 64),
+               ENL_ERROR_INVALID_HANDLE);
+  EXPECT_FAILS(enl_character_get_time(nullptr, c, &t), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_time(ctx, c, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_get_time(ctx, dead, &t), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_FAILS(enl_context_get_character_count(nullptr, &n), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_context_get_character_count(ctx, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+}
+
+TEST_F(CApiCharacter, BlinkAndStateCallsRejectBadInput) {
+  EXPECT_FAILS(enl_character_request_blink(nullptr, c), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_request_blink(ctx, dead), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_FAILS(enl_character_request_wink(nullptr, c, ENL_EYE_LEFT, 1), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_request_wink(ctx, dead, ENL_EYE_LEFT, 1), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_FAILS(enl_character_request_wink(ctx, c, BadEnum<enl_eye>(2), 1),
+               ENL_ERROR_INVALID_ARGUMENT);
+  for (float bad : {-1.0f, kNan, kInf, 61.0f})
+    EXPECT_FAILS(enl_character_request_wink(ctx, c, ENL_EYE_RIGHT, bad), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_set_blink_rate(nullptr, c, 10), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_set_blink_rate(ctx, dead, 10), ENL_ERROR_INVALID_HANDLE);
+  for (float bad : {-1.0f, kNan, kInf, 61.0f})
+    EXPECT_FAILS(enl_character_set_blink_rate(ctx, c, bad), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_set_conversation_mode(nullptr, c, ENL_CONVERSATION_IDLE),
+               ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_set_conversation_mode(ctx, dead, ENL_CONVERSATION_IDLE),
+               ENL_ERROR_INVALID_HANDLE);
+  EXPECT_FAILS(enl_character_set_conversation_mode(ctx, c, BadEnum<enl_conversation_mode>(3)),
+               ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_destroy(nullptr, c), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_character_destroy(ctx, dead), ENL_ERROR_INVALID_HANDLE);
+}
+
+TEST_F(CApiCharacter, RecorderRejectsBadInput) {
+  enl_recorder* rec = nullptr;
+  uint32_t n = 0;
+  EXPECT_FAILS(enl_recorder_create(nullptr, c, &rec), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_recorder_create(ctx, c, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_recorder_create(ctx, dead, &rec), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_FAILS(enl_recorder_capture(nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_recorder_get_frame_count(nullptr, &n), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_recorder_write_glb(nullptr, "x.glb"), ENL_ERROR_INVALID_ARGUMENT);
+  enl_recorder_destroy(nullptr);
+  const enl_character temp = f.Create(9);
+  ASSERT_EQ(enl_recorder_create(ctx, temp, &rec), ENL_OK);
+  EXPECT_FAILS(enl_recorder_get_frame_count(rec, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_recorder_write_glb(rec, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_recorder_write_glb(rec, "/nonexistent-dir/x.glb"), ENL_ERROR_IO);
+  ASSERT_EQ(enl_character_destroy(ctx, temp), ENL_OK);
+  EXPECT_FAILS(enl_recorder_capture(rec), ENL_ERROR_INVALID_HANDLE);
+  enl_recorder_destroy(rec);
+}
+
+TEST(CApiHandles, DestroySwapsButOtherHandlesStayValid) {
+  CharacterFixture f;
+  std::vector<enl_character> chars;
+  for (uint64_t s = 1; s <= 5; ++s) chars.push_back(f.Create(s));
+  for (int i = 0; i < 120; ++i) enl_context_update(f.context(), 1.0f / 60.0f);
+  const std::vector<float> last = f.Weights(chars[4]);
+  double t4 = 0;
+  enl_character_get_time(f.context(), chars[4], &t4);
+  ASSERT_EQ(enl_character_destroy(f.context(), chars[1]), ENL_OK);
+  EXPECT_EQ(f.Weights(chars[4]), last);  // moved into the hole, same pose
+  double t = 0;
+  EXPECT_EQ(enl_character_get_time(f.context(), chars[4], &t), ENL_OK);
+  EXPECT_EQ(t, t4);
+  uint32_t n = 0;
+  enl_context_get_character_count(f.context(), &n);
+  EXPECT_EQ(n, 4u);
+  // The freed slot is reused with a new generation: the old handle stays dead.
+  const enl_character again = f.Create(77);
+  EXPECT_NE(again.id, chars[1].id);
+  EXPECT_EQ(enl_character_update(f.context(), chars[1], 0.1f), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_EQ(enl_character_update(f.context(), again, 0.1f), ENL_OK);
+}
+
+TEST(CApiPose, WeightsAreInRangeAndBonesStartAtRest) {
+  CharacterFixture f;
+  const enl_character c = f.Create(3);
+  uint32_t nb = 0;
+  ASSERT_EQ(enl_character_get_bone_count(f.context(), c, &nb), ENL_OK);
+  std::vector<enl_bone_pose> local(nb), offset(nb);
+  for (int i = 0; i < 600; ++i) {
+    ASSERT_EQ(enl_character_update(f.context(), c, 1.0f / 60.0f), ENL_OK);
+    for (float w : f.Weights(c)) {
+      ASSERT_GE(w, 0.0f);
+      ASSERT_LE(w, 1.0f);
+    }
+  }
+  ASSERT_EQ(enl_character_get_bone_poses(f.context(), c, ENL_BONE_SPACE_LOCAL, local.data(), nb),
+            ENL_OK);
+  ASSERT_EQ(enl_character_get_bone_poses(f.context(), c, ENL_BONE_SPACE_OFFSET, offset.data(), nb),
+            ENL_OK);
+  bool has_head = false;
+  for (uint32_t b = 0; b < nb; ++b) {
+    const char* name = nullptr;
+    ASSERT_EQ(enl_character_get_bone_name(f.context(), c, b, &name), ENL_OK);
+    has_head |= std::string(name) == "head";
+    EXPECT_EQ(local[b].bone_index, offset[b].bone_index);
+    EXPECT_FLOAT_EQ(offset[b].rotation[3], 1.0f);  // no bone controller yet: identity offset
+    EXPECT_FLOAT_EQ(offset[b].scale[0], 1.0f);
+    const float q = local[b].rotation[0] * local[b].rotation[0] +
+                    local[b].rotation[1] * local[b].rotation[1] +
+                    local[b].rotation[2] * local[b].rotation[2] +
+                    local[b].rotation[3] * local[b].rotation[3];
+    EXPECT_NEAR(q, 1.0f, 1e-5f);
+  }
+  EXPECT_TRUE(has_head);
+}
+
+}  // namespace
+}  // namespace enliven::test

@@ -1,0 +1,109 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+// Same seed and same calls give bit-identical poses; different seeds differ; one thread
+// or several give the same bits (docs/determinism.md).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <thread>
+
+#include "enliven/animation/blink_metrics.h"
+#include "support/character_fixture.h"
+
+namespace enliven::test {
+namespace {
+
+using namespace animation::metrics;  // NOLINT: the measurement vocabulary
+
+std::vector<float> RunAll(CharacterFixture& f, const std::vector<enl_character>& chars,
+                          int frames, float dt) {
+  std::vector<float> all;
+  for (int i = 0; i < frames; ++i) {
+    EXPECT_EQ(enl_context_update(f.context(), dt), ENL_OK);
+    if (i % 7 == 3) enl_character_request_blink(f.context(), chars[0]);
+    for (enl_character c : chars) {
+      const auto w = f.Weights(c);
+      all.insert(all.end(), w.begin(), w.end());
+    }
+  }
+  return all;
+}
+
+TEST(Determinism, SameSeedSameCallsSameBits) {
+  CharacterFixture a, b;
+  std::vector<enl_character> ca, cb;
+  for (uint64_t s = 1; s <= 8; ++s) {
+    ca.push_back(a.Create(s * 1000));
+    cb.push_back(b.Create(s * 1000));
+  }
+  const auto wa = RunAll(a, ca, 3000, 1.0f / 60.0f);
+  const auto wb = RunAll(b, cb, 3000, 1.0f / 60.0f);
+  ASSERT_EQ(wa.size(), wb.size());
+  EXPECT_EQ(std::memcmp(wa.data(), wb.data(), wa.size() * sizeof(float)), 0);
+}
+
+TEST(Determinism, DefaultSeedsDifferButReplay) {
+  CharacterFixture a, b;
+  std::vector<enl_character> ca = {a.Create(0), a.Create(0)};
+  std::vector<enl_character> cb = {b.Create(0), b.Create(0)};
+  const auto wa = RunAll(a, ca, 1200, 1.0f / 60.0f);
+  const auto wb = RunAll(b, cb, 1200, 1.0f / 60.0f);
+  EXPECT_EQ(std::memcmp(wa.data(), wb.data(), wa.size() * sizeof(float)), 0);
+}
+
+TEST(Determinism, DifferentSeedsBlinkAtDifferentTimes) {
+  CharacterFixture f;
+  const enl_character c1 = f.Create(1), c2 = f.Create(2);
+  const int li = f.MorphIndex(c1, "eyeBlinkLeft");
+  EyeTrace t1, t2;
+  for (int i = 0; i < 60 * 60; ++i) {
+    enl_context_update(f.context(), 1.0f / 60.0f);
+    t1.time.push_back(i / 60.0);
+    t1.left.push_back(f.Weights(c1)[li]);
+    t2.left.push_back(f.Weights(c2)[li]);
+  }
+  const auto b1 = DetectBlinks(t1.time, t1.left), b2 = DetectBlinks(t1.time, t2.left);
+  ASSERT_GT(b1.size(), 5u);
+  ASSERT_GT(b2.size(), 5u);
+  size_t same = 0;
+  for (const EyeBlink& x : b1)
+    for (const EyeBlink& y : b2) same += std::fabs(x.onset - y.onset) < 0.05;
+  EXPECT_LT(same, b1.size() / 3);
+}
+
+TEST(Determinism, RangesOnTwoThreadsMatchOnePass) {
+  CharacterFixture one(256), two(256);
+  std::vector<enl_character> c1, c2;
+  for (uint64_t s = 1; s <= 200; ++s) {
+    c1.push_back(one.Create(s));
+    c2.push_back(two.Create(s));
+  }
+  for (int frame = 0; frame < 600; ++frame) {
+    ASSERT_EQ(enl_context_update(one.context(), 1.0f / 30.0f), ENL_OK);
+    enl_result r1 = ENL_OK, r2 = ENL_OK;
+    std::thread a([&] { r1 = enl_context_update_range(two.context(), 0, 77, 1.0f / 30.0f); });
+    std::thread b([&] { r2 = enl_context_update_range(two.context(), 77, 123, 1.0f / 30.0f); });
+    a.join();
+    b.join();
+    ASSERT_EQ(r1, ENL_OK);
+    ASSERT_EQ(r2, ENL_OK);
+  }
+  for (size_t i = 0; i < c1.size(); ++i) EXPECT_EQ(one.Weights(c1[i]), two.Weights(c2[i]));
+}
+
+TEST(Determinism, BatchAndSingleUpdatesMatch) {
+  CharacterFixture a, b;
+  std::vector<enl_character> ca, cb;
+  for (uint64_t s = 1; s <= 10; ++s) {
+    ca.push_back(a.Create(s));
+    cb.push_back(b.Create(s));
+  }
+  for (int frame = 0; frame < 900; ++frame) {
+    ASSERT_EQ(enl_update_characters(a.context(), ca.data(), 10, 1.0f / 45.0f), ENL_OK);
+    for (enl_character c : cb) ASSERT_EQ(enl_character_update(b.context(), c, 1.0f / 45.0f), ENL_OK);
+  }
+  for (size_t i = 0; i < ca.size(); ++i) EXPECT_EQ(a.Weights(ca[i]), b.Weights(cb[i]));
+}
+
+}  // namespace
+}  // namespace enliven::test

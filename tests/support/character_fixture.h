@@ -1,0 +1,68 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// A context with the built-in rig, and a character whose pose the tests read back
+// through the C API by morph name, as a game would.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "enliven/enliven.h"
+
+namespace enliven::test {
+
+class CharacterFixture {
+ public:
+  explicit CharacterFixture(uint32_t max_characters = 1024) {
+    enl_context_desc desc{};
+    desc.max_characters = max_characters;
+    EXPECT_EQ(enl_context_create(&desc, &context_), ENL_OK) << enl_last_error();
+    EXPECT_EQ(enl_rig_create_builtin(context_, &rig_), ENL_OK) << enl_last_error();
+  }
+  ~CharacterFixture() { enl_context_destroy(context_); }
+  CharacterFixture(const CharacterFixture&) = delete;
+  CharacterFixture& operator=(const CharacterFixture&) = delete;
+
+  enl_context* context() const { return context_; }
+  enl_rig rig() const { return rig_; }
+
+  enl_character Create(uint64_t seed, float blink_rate = 0.0f) {
+    enl_character_desc desc{};
+    desc.rig = rig_;
+    desc.seed = seed;
+    desc.blink_rate_per_min = blink_rate;
+    enl_character c{};
+    EXPECT_EQ(enl_character_create(context_, &desc, &c), ENL_OK) << enl_last_error();
+    return c;
+  }
+
+  /// Index of a morph target by name in the character's pose, -1 if absent.
+  int MorphIndex(enl_character c, const char* name) const {
+    uint32_t n = 0;
+    enl_character_get_morph_count(context_, c, &n);
+    for (uint32_t i = 0; i < n; ++i) {
+      const char* s = nullptr;
+      if (enl_character_get_morph_name(context_, c, i, &s) == ENL_OK && std::strcmp(s, name) == 0)
+        return static_cast<int>(i);
+    }
+    return -1;
+  }
+
+  std::vector<float> Weights(enl_character c) const {
+    uint32_t n = 0;
+    enl_character_get_morph_count(context_, c, &n);
+    std::vector<float> w(n);
+    EXPECT_EQ(enl_character_get_morph_weights(context_, c, w.data(), n), ENL_OK);
+    return w;
+  }
+
+ private:
+  enl_context* context_ = nullptr;
+  enl_rig rig_{};
+};
+
+}  // namespace enliven::test
