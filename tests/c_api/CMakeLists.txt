@@ -1,1 +1,25 @@
-# placeholder
+# SPDX-FileCopyrightText: 2026 Enliven contributors
+# SPDX-License-Identifier: MIT
+# The public header must compile cleanly as C99 and as C++, and a C program must be able
+# to drive a character through it.
+set(_strict -Wall -Wextra -pedantic -Werror)
+
+add_library(enliven_header_c99 OBJECT header_c99.c)
+target_include_directories(enliven_header_c99 PRIVATE ${PROJECT_SOURCE_DIR}/bridge/include)
+set_target_properties(enliven_header_c99 PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(enliven_header_c99 PRIVATE ${_strict})
+
+add_library(enliven_header_cpp OBJECT header_cpp.cpp)
+target_include_directories(enliven_header_cpp PRIVATE ${PROJECT_SOURCE_DIR}/bridge/include)
+target_compile_options(enliven_header_cpp PRIVATE ${_strict})
+
+# The two header objects are linked into c_driver (which calls into both), so a header
+# that stops compiling strictly fails the build, and ctest runs the driver.
+foreach(_example c_driver readme_example)
+  add_executable(${_example} ${_example}.c $<TARGET_OBJECTS:enliven_header_c99>)
+  set_target_properties(${_example} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF LINKER_LANGUAGE CXX)
+  target_compile_options(${_example} PRIVATE ${_strict})
+  target_link_libraries(${_example} PRIVATE enliven)
+  add_test(NAME c_api.${_example} COMMAND ${_example})
+endforeach()
+target_sources(c_driver PRIVATE $<TARGET_OBJECTS:enliven_header_cpp>)
