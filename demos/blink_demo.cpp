@@ -1,0 +1,174 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+// The built-in character, alive: it blinks on its own, winks twice, and is baked into an
+// animated .glb (open it in any glTF viewer) and a CSV of every channel over time. Uses
+// only the public C API, as a game would.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "enliven/animation/blink_metrics.h"
+#include "enliven/enliven.h"
+
+namespace {
+
+namespace metrics = enliven::animation::metrics;
+
+struct Options {
+  double seconds = 60.0;
+  int fps = 30;            // of the bake and the CSV
+  int sim_rate = 240;      // updates per second; a multiple of fps
+  uint64_t seed = 1;
+  std::string out_dir = "enliven-demo";
+  bool no_output = false;
+};
+
+int Fail(const char* what) {
+  std::fprintf(stderr, "enliven_demo: %s: %s\n", what, enl_last_error());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  CLI::App app{"Enliven demo: the built-in character blinking, baked to .glb and .csv"};
+  app.add_option("--seconds", opt.seconds, "Simulated seconds")->check(CLI::Range(1.0, 3600.0));
+  app.add_option("--fps", opt.fps, "Frames per second of the bake and the CSV")
+      ->check(CLI::Range(1, 240));
+  app.add_option("--sim-rate", opt.sim_rate, "Updates per second (a multiple of --fps)")
+      ->check(CLI::Range(1, 2000));
+  app.add_option("--seed", opt.seed, "The character's seed (non-zero)")->check(CLI::Range(1ull, ~0ull));
+  app.add_option("--out-dir", opt.out_dir, "Folder for enliven_demo.glb and enliven_demo.csv");
+  app.add_flag("--no-output", opt.no_output, "Write no files; print the summary only");
+  CLI11_PARSE(app, argc, argv);
+  if (opt.sim_rate % opt.fps != 0) {
+    std::fprintf(stderr, "enliven_demo: --sim-rate %d is not a multiple of --fps %d\n",
+                 opt.sim_rate, opt.fps);
+    return 2;
+  }
+
+  enl_context* ctx = nullptr;
+  enl_rig rig{};
+  enl_character npc{};
+  if (enl_context_create(nullptr, &ctx) != ENL_OK) return Fail("context");
+  if (enl_rig_create_builtin(ctx, &rig) != ENL_OK) return Fail("built-in rig");
+  enl_character_desc desc{};
+  desc.rig = rig;
+  desc.seed = opt.seed;
+  if (enl_character_create(ctx, &desc, &npc) != ENL_OK) return Fail("character");
+  enl_recorder* rec = nullptr;
+  if (enl_recorder_create(ctx, npc, &rec) != ENL_OK) return Fail("recorder");
+
+  uint32_t morph_count = 0;
+  enl_character_get_morph_count(ctx, npc, &morph_count);
+  std::vector<std::string> names(morph_count);
+  int left = -1, right = -1;
+  for (uint32_t i = 0; i < morph_count; ++i) {
+    const char* s = nullptr;
+    enl_character_get_morph_name(ctx, npc, i, &s);
+    names[i] = s;
+    if (names[i] == "eyeBlinkLeft") left = static_cast<int>(i);
+    if (names[i] == "eyeBlinkRight") right = static_cast<int>(i);
+  }
+  if (left < 0 || right < 0) return Fail("the built-in rig has no eyeBlink targets");
+
+  // Simulate at sim_rate for measurement; keep every (sim_rate / fps)-th frame.
+  const int per_frame = opt.sim_rate / opt.fps;
+  const float dt = 1.0f / static_cast<float>(opt.sim_rate);
+  const auto steps = static_cast<long>(opt.seconds * opt.sim_rate);
+  metrics::EyeTrace trace;
+  std::vector<float> w(morph_count), frames;
+  std::vector<double> frame_times;
+  bool winked_left = false, winked_right = false;
+  frames.insert(frames.end(), w.begin(), w.end());  // t = 0: at rest
+  frame_times.push_back(0.0);
+  enl_recorder_capture(rec);
+  for (long step = 1; step <= steps; ++step) {
+    double t = static_cast<double>(step) / opt.sim_rate;
+    // Two winks, so that a viewer of the bake sees one of each eye.
+    if (!winked_left && t >= 5.0) {
+      enl_character_request_wink(ctx, npc, ENL_EYE_LEFT, 0.6f);
+      winked_left = true;
+    }
+    if (!winked_right && t >= 12.0) {
+      enl_character_request_wink(ctx, npc, ENL_EYE_RIGHT, 0.4f);
+      winked_right = true;
+    }
+    if (enl_context_update(ctx, dt) != ENL_OK) return Fail("update");
+    enl_character_get_time(ctx, npc, &t);
+    enl_character_get_morph_weights(ctx, npc, w.data(), morph_count);
+    trace.time.push_back(t);
+    trace.left.push_back(w[left]);
+    trace.right.push_back(w[right]);
+    if (step % per_frame == 0) {
+      frames.insert(frames.end(), w.begin(), w.end());
+      frame_times.push_back(t);
+      if (enl_recorder_capture(rec) != ENL_OK) return Fail("capture");
+    }
+  }
+
+  // Summary, measured from the pose as a viewer would (winks are excluded: they are
+  // requested, not spontaneous).
+  auto blinks_l = metrics::DetectBlinks(trace.time, trace.left);
+  auto blinks_r = metrics::DetectBlinks(trace.time, trace.right);
+  std::erase_if(blinks_l, [](const metrics::EyeBlink& b) { return b.end - b.onset > 0.45; });
+  std::erase_if(blinks_r, [](const metrics::EyeBlink& b) { return b.end - b.onset > 0.45; });
+  std::vector<double> close, reopen;
+  size_t partial = 0;
+  for (const auto& b : blinks_l) {
+    close.push_back(b.close());
+    reopen.push_back(b.reopen());
+    partial += b.peak < 0.95f;
+  }
+  const auto c_s = metrics::Describe(close), r_s = metrics::Describe(reopen);
+  const auto iv = metrics::Describe(metrics::Intervals(blinks_l));
+  const auto off = metrics::Describe(metrics::EyeOffsets(blinks_l, blinks_r));
+  const double per_min = static_cast<double>(blinks_l.size()) / (opt.seconds / 60.0);
+
+  if (!opt.no_output) {
+    std::error_code ec;
+    std::filesystem::create_directories(opt.out_dir, ec);
+    const std::string glb = opt.out_dir + "/enliven_demo.glb";
+    const std::string csv = opt.out_dir + "/enliven_demo.csv";
+    if (enl_recorder_write_glb(rec, glb.c_str()) != ENL_OK) return Fail("writing the .glb");
+    std::ofstream out(csv);
+    out << "time_s";
+    for (const std::string& n : names) out << ',' << n;
+    out << '\n';
+    for (size_t f = 0; f < frame_times.size(); ++f) {
+      out << frame_times[f];
+      for (uint32_t i = 0; i < morph_count; ++i) out << ',' << frames[f * morph_count + i];
+      out << '\n';
+    }
+    if (!out) {
+      std::fprintf(stderr, "enliven_demo: cannot write %s\n", csv.c_str());
+      return 1;
+    }
+    std::printf("wrote %s (%zu frames at %d fps, animated glTF)\n", glb.c_str(),
+                frame_times.size(), opt.fps);
+    std::printf("wrote %s (%u channels over time)\n", csv.c_str(), morph_count);
+  }
+  std::printf("simulated %.0f s at %d updates/s, seed %llu\n", opt.seconds, opt.sim_rate,
+              static_cast<unsigned long long>(opt.seed));
+  std::printf("blinks per minute:   %.1f (drive 15)\n", per_min);
+  std::printf("interval:            mean %.2f s, CV %.2f, skew %.2f\n", iv.mean, iv.cv(),
+              iv.skew);
+  std::printf("close (onset->peak): mean %.0f ms\n", c_s.mean * 1000.0);
+  std::printf("reopen (peak->open): mean %.0f ms\n", r_s.mean * 1000.0);
+  std::printf("partial blinks:      %.0f %%\n",
+              blinks_l.empty() ? 0.0 : 100.0 * static_cast<double>(partial) / static_cast<double>(blinks_l.size()));
+  std::printf("eye offset:          mean %.1f ms\n", off.mean * 1000.0);
+
+  enl_recorder_destroy(rec);
+  enl_context_destroy(ctx);
+  // A summary out of the human range means something regressed (ctest runs this).
+  const bool sane = per_min > 8.0 && per_min < 24.0 && c_s.mean > 0.05 && c_s.mean < 0.11 &&
+                    r_s.mean > c_s.mean;
+  if (!sane) std::fprintf(stderr, "enliven_demo: summary out of the expected range\n");
+  return sane ? 0 : 1;
+}
