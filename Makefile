@@ -1,0 +1,34 @@
+# SPDX-FileCopyrightText: 2026 Enliven contributors
+# SPDX-License-Identifier: MIT
+# The two commands of the README. Each installs what is missing, configures and builds.
+#   make demo   run the demo on the built-in character (writes build/demo/)
+#   make test   build everything and run every test
+BUILD_DIR ?= build
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+# Third-party test models beside the project (shared/assets); tests skip without them.
+ASSETS_DIR ?= $(abspath $(wildcard ../shared/assets))
+
+.PHONY: demo test build-demo build-test bench clean
+
+demo: build-demo
+	$(BUILD_DIR)/demos/enliven_demo --out-dir $(BUILD_DIR)/demo
+
+test: build-test
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+bench: build-test
+	$(BUILD_DIR)/tests/benchmarks/update_benchmark
+
+build-demo:
+	BUILD_DIR=$(BUILD_DIR) scripts/install-deps.sh runtime
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DENLIVEN_BUILD_TESTS=OFF -DENLIVEN_BUILD_BENCHMARKS=OFF
+	cmake --build $(BUILD_DIR) --target enliven_demo -j $(JOBS)
+
+build-test:
+	BUILD_DIR=$(BUILD_DIR) scripts/install-deps.sh test
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DENLIVEN_BUILD_TESTS=ON \
+	  -DENLIVEN_BUILD_BENCHMARKS=ON -DENLIVEN_ASSETS_DIR="$(ASSETS_DIR)"
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD_DIR)

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# SPDX-FileCopyrightText: 2026 Enliven contributors
+# SPDX-License-Identifier: MIT
+# Installs what the build needs from Debian's packages, and only what is missing.
+#   scripts/install-deps.sh runtime   # what the demo needs
+#   scripts/install-deps.sh test      # plus test tools and the glTF validator (npm)
+set -euo pipefail
+
+what="${1:-test}"
+build_dir="${BUILD_DIR:-build}"
+
+packages=(cmake make g++ pkg-config libglm-dev libtinygltf-dev nlohmann-json3-dev
+          libpcg-cpp-dev libcli11-dev)
+if [[ "$what" == "test" ]]; then
+  packages+=(libgtest-dev libbenchmark-dev)
+  # Node and npm run the Khronos glTF validator; a machine that has node already keeps it.
+  command -v node >/dev/null 2>&1 || packages+=(nodejs)
+  command -v npm >/dev/null 2>&1 || packages+=(npm)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]})); then
+  echo "install-deps: installing ${missing[*]}"
+  sudo=""
+  if [[ $(id -u) -ne 0 ]]; then
+    command -v sudo >/dev/null 2>&1 || { echo "install-deps: need root (or sudo) for apt-get" >&2; exit 1; }
+    sudo="sudo"
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -q
+  $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+if [[ "$what" == "test" ]]; then
+  # The validator goes into the build folder, never into the repository.
+  tools="$build_dir/tools"
+  if [[ ! -f "$tools/node_modules/gltf-validator/package.json" ]]; then
+    mkdir -p "$tools"
+    for attempt in 1 2 3; do
+      if npm install --prefix "$tools" --no-save --no-package-lock --no-audit --no-fund \
+          gltf-validator@2.0.0-dev.3.10; then
+        break
+      fi
+      [[ $attempt -eq 3 ]] && { echo "install-deps: npm could not install gltf-validator" >&2; exit 1; }
+      sleep 5
+    done
+  fi
+fi
