@@ -14,9 +14,13 @@ function(enliven_test_binary name dir lib)
   target_compile_definitions(${name} PRIVATE
     ENLIVEN_ASSETS_DIR_DEFAULT="${ENLIVEN_ASSETS_DIR}"
     ENLIVEN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
-    ENLIVEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "${ENLIVEN_TEST_ENVIRONMENT}")
+    ENLIVEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    # Where the glTF validator is, as found at configure time; the environment
+    # variables of the same names without _DEFAULT override them.
+    ENLIVEN_NODE_DEFAULT="${ENLIVEN_VALIDATOR_NODE}"
+    ENLIVEN_GLTF_VALIDATOR_DEFAULT="${ENLIVEN_VALIDATOR_SCRIPT}"
+    ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT="${ENLIVEN_VALIDATOR_MODULES}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
@@ -27,15 +31,19 @@ find_program(ENLIVEN_NODE_EXECUTABLE node)
 set(ENLIVEN_GLTF_VALIDATOR_MODULES "${PROJECT_BINARY_DIR}/tools" CACHE PATH
     "Folder holding node_modules/gltf-validator")
 set(ENLIVEN_GLTF_VALIDATOR_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs")
-set(ENLIVEN_TEST_ENVIRONMENT "")
+set(ENLIVEN_HAVE_VALIDATOR OFF)
+set(ENLIVEN_VALIDATOR_NODE "")
+set(ENLIVEN_VALIDATOR_SCRIPT "")
+set(ENLIVEN_VALIDATOR_MODULES "")
 if(ENLIVEN_NODE_EXECUTABLE AND EXISTS "${ENLIVEN_GLTF_VALIDATOR_MODULES}/node_modules/gltf-validator")
-  set(ENLIVEN_TEST_ENVIRONMENT
-    "ENLIVEN_NODE=${ENLIVEN_NODE_EXECUTABLE};ENLIVEN_GLTF_VALIDATOR=${ENLIVEN_GLTF_VALIDATOR_SCRIPT};ENLIVEN_GLTF_VALIDATOR_MODULES=${ENLIVEN_GLTF_VALIDATOR_MODULES}")
-  set(ENLIVEN_HAVE_VALIDATOR ON PARENT_SCOPE)
   set(ENLIVEN_HAVE_VALIDATOR ON)
+  set(ENLIVEN_VALIDATOR_NODE "${ENLIVEN_NODE_EXECUTABLE}")
+  set(ENLIVEN_VALIDATOR_SCRIPT "${ENLIVEN_GLTF_VALIDATOR_SCRIPT}")
+  set(ENLIVEN_VALIDATOR_MODULES "${ENLIVEN_GLTF_VALIDATOR_MODULES}")
 else()
   message(STATUS "glTF validator not found: the validator tests will skip")
 endif()
+
 enliven_test_binary(animation_tests animation enliven_animation)
 # The gltf tests reach the importer/exporter and private helpers of the animation lib.
 target_include_directories(animation_tests PRIVATE ${PROJECT_SOURCE_DIR}/animation/src)

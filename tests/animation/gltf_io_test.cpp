@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <glm/gtc/constants.hpp>
@@ -22,12 +23,27 @@
 #ifndef ENLIVEN_TEST_OUTPUT_DIR
 #define ENLIVEN_TEST_OUTPUT_DIR "."
 #endif
+#ifndef ENLIVEN_NODE_DEFAULT
+#define ENLIVEN_NODE_DEFAULT ""
+#endif
+#ifndef ENLIVEN_GLTF_VALIDATOR_DEFAULT
+#define ENLIVEN_GLTF_VALIDATOR_DEFAULT ""
+#endif
+#ifndef ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT
+#define ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT ""
+#endif
 #ifndef ENLIVEN_ASSETS_DIR_DEFAULT
 #define ENLIVEN_ASSETS_DIR_DEFAULT ""
 #endif
 
 namespace enliven::animation {
 namespace {
+
+// An environment variable's value when set and non-empty, else `fallback`.
+const char* EnvOr(const char* name, const char* fallback) {
+  const char* value = std::getenv(name);
+  return value && *value ? value : fallback;
+}
 
 namespace fs = std::filesystem;
 
@@ -133,6 +149,54 @@ RigDesc MakeTwoRootRigDesc() {
   return d;
 }
 
+// The box with two more targets: "still" moves nothing, "swell" moves every vertex.
+RigDesc MakeBoxWithStillAndSwellDesc() {
+  RigDesc d = MakeBoxRigDesc();
+  MeshData& mesh = *d.mesh;
+  const size_t n = mesh.vertex_count();
+  MorphTarget still{"still", std::vector<glm::vec3>(n), std::vector<glm::vec3>(n)};
+  MorphTarget swell{"swell", {}, std::vector<glm::vec3>(n)};
+  for (size_t v = 0; v < n; ++v) {
+    swell.position_deltas.push_back(0.05f * mesh.positions[v]);  // no position is the origin
+    if (v % 2 == 0) swell.normal_deltas[v] = {0.0f, 0.0f, 0.1f};
+  }
+  d.morph_names.insert(d.morph_names.end(), {"still", "swell"});
+  mesh.targets.insert(mesh.targets.end(), {still, swell});
+  return d;
+}
+
+// A flat strip of 2 x 32,769 vertices, one more than 16-bit indices can address, on one bone,
+// with one target that moves the first vertex and the last two.
+RigDesc MakeLongStripRigDesc() {
+  constexpr uint32_t kColumns = 32769;
+  RigDesc d;
+  d.name = "long_strip";
+  d.bones = {{"root", -1, Transform{}}};
+  d.morph_names = {"curl"};
+  MeshData mesh;
+  for (uint32_t c = 0; c < kColumns; ++c) {
+    for (uint32_t r = 0; r < 2; ++r) {
+      mesh.positions.push_back({0.001f * static_cast<float>(c), 0.01f * static_cast<float>(r), 0});
+      mesh.normals.push_back({0, 0, 1});
+      mesh.joints.push_back({0, 0, 0, 0});
+      mesh.weights.push_back({1, 0, 0, 0});
+    }
+    if (c + 1 < kColumns) {
+      const uint32_t v = 2 * c;  // v, v + 1 this column; v + 2, v + 3 the next
+      mesh.indices.insert(mesh.indices.end(), {v, v + 2, v + 1, v + 1, v + 2, v + 3});
+    }
+  }
+  const size_t n = mesh.vertex_count();
+  MorphTarget curl{"curl", std::vector<glm::vec3>(n), std::vector<glm::vec3>(n)};
+  for (size_t v : {size_t{0}, n - 2, n - 1}) {
+    curl.position_deltas[v] = {0.0f, 0.0f, 0.02f};
+    curl.normal_deltas[v] = {0.0f, -0.1f, 0.0f};
+  }
+  mesh.targets = {curl};
+  d.mesh = std::move(mesh);
+  return d;
+}
+
 Rig BuildRig(RigDesc desc) {
   Rig rig;
   std::string error;
@@ -203,6 +267,136 @@ nlohmann::json GlbJson(const std::vector<uint8_t>& glb) {
   const auto text = gltf::GlbJsonChunk(glb);
   if (!text) return nullptr;
   return nlohmann::json::parse(*text, nullptr, false);
+}
+
+// The BIN chunk of a GLB, which the exporter always writes right after the JSON chunk.
+std::span<const uint8_t> GlbBinChunk(const std::vector<uint8_t>& glb) {
+  const size_t json_end =
+      gltf::kGlbHeaderSize + gltf::kGlbChunkHeaderSize + gltf::ReadU32(glb, gltf::kGlbHeaderSize);
+  if (json_end + gltf::kGlbChunkHeaderSize > glb.size() ||
+      gltf::ReadU32(glb, json_end + 4) != gltf::kGlbChunkBin)
+    return {};
+  const size_t begin = json_end + gltf::kGlbChunkHeaderSize;
+  const size_t length = gltf::ReadU32(glb, json_end);
+  if (length > glb.size() - begin) return {};
+  return {glb.data() + begin, length};
+}
+
+// A float VEC3 accessor decoded as a glTF loader does (glTF 2.0 spec, 3.6.2.3 "Sparse
+// Accessors"): the buffer view's elements, or zeros without one, then the sparse values
+// written over them at their indices. Anything out of bounds or out of order fails the test.
+std::vector<glm::vec3> DecodeVec3(const nlohmann::json& doc, std::span<const uint8_t> bin,
+                                  int accessor_index) {
+  const nlohmann::json& accessor = doc["accessors"][accessor_index];
+  EXPECT_EQ(accessor["componentType"], 5126);
+  EXPECT_EQ(accessor["type"], "VEC3");
+  const size_t count = accessor["count"];
+  std::vector<glm::vec3> out(count, glm::vec3(0.0f));
+  // `size` bytes from the view and offset that `ref` names, or null when they do not fit.
+  auto bytes = [&](const nlohmann::json& ref, size_t size) -> const uint8_t* {
+    const nlohmann::json& view = doc["bufferViews"][ref["bufferView"].get<size_t>()];
+    const size_t offset = ref.value("byteOffset", size_t{0});
+    const size_t start = view.value("byteOffset", size_t{0}) + offset;
+    if (offset + size > view["byteLength"].get<size_t>() || start + size > bin.size()) {
+      ADD_FAILURE() << "accessor " << accessor_index << " reads past its buffer view";
+      return nullptr;
+    }
+    return bin.data() + start;
+  };
+  if (accessor.contains("bufferView")) {
+    if (const uint8_t* data = bytes(accessor, count * sizeof(glm::vec3)))
+      std::memcpy(out.data(), data, count * sizeof(glm::vec3));
+  }
+  if (!accessor.contains("sparse")) return out;
+  const nlohmann::json& sparse = accessor["sparse"];
+  const size_t sparse_count = sparse["count"];
+  const bool short_indices = sparse["indices"]["componentType"] == 5123;
+  const size_t index_size = short_indices ? sizeof(uint16_t) : sizeof(uint32_t);
+  const uint8_t* indices = bytes(sparse["indices"], sparse_count * index_size);
+  const uint8_t* values = bytes(sparse["values"], sparse_count * sizeof(glm::vec3));
+  if (!indices || !values) return out;
+  uint32_t previous = 0;
+  for (size_t i = 0; i < sparse_count; ++i) {
+    uint32_t vertex = 0;
+    if (short_indices) {
+      uint16_t narrow = 0;
+      std::memcpy(&narrow, indices + i * index_size, sizeof(narrow));
+      vertex = narrow;
+    } else {
+      std::memcpy(&vertex, indices + i * index_size, sizeof(vertex));
+    }
+    if (vertex >= count || (i > 0 && vertex <= previous)) {
+      ADD_FAILURE() << "accessor " << accessor_index << " sparse index " << i << " is " << vertex
+                    << ": out of range or not increasing";
+      return out;
+    }
+    previous = vertex;
+    std::memcpy(&out[vertex], values + i * sizeof(glm::vec3), sizeof(glm::vec3));
+  }
+  return out;
+}
+
+// Every morph target attribute of the GLB decodes to the rig's deltas, bit for bit, and every
+// sparse accessor keeps to the rules the validator checks.
+void ExpectTargetsDecodeToRig(const Rig& rig, const std::vector<uint8_t>& glb) {
+  const nlohmann::json doc = GlbJson(glb);
+  ASSERT_TRUE(doc.is_object());
+  const std::span<const uint8_t> bin = GlbBinChunk(glb);
+  ASSERT_FALSE(bin.empty());
+  const nlohmann::json& targets = doc["meshes"][0]["primitives"][0]["targets"];
+  const MeshData& mesh = *rig.mesh();
+  ASSERT_EQ(targets.size(), mesh.targets.size());
+  for (size_t t = 0; t < mesh.targets.size(); ++t) {
+    const MorphTarget& target = mesh.targets[t];
+    for (const char* attribute : {"POSITION", "NORMAL"}) {
+      const bool position = std::string(attribute) == "POSITION";
+      const std::vector<glm::vec3>& expected =
+          position ? target.position_deltas : target.normal_deltas;
+      const std::string what = target.name + " " + attribute;
+      if (expected.empty()) {
+        EXPECT_FALSE(targets[t].contains(attribute)) << what;
+        continue;
+      }
+      ASSERT_TRUE(targets[t].contains(attribute)) << what;
+      const int index = targets[t][attribute];
+      const std::vector<glm::vec3> decoded = DecodeVec3(doc, bin, index);
+      ASSERT_EQ(decoded.size(), expected.size()) << what;
+      size_t mismatches = 0;
+      for (size_t v = 0; v < expected.size(); ++v)
+        if (decoded[v] != expected[v]) ++mismatches;
+      EXPECT_EQ(mismatches, 0u) << what;
+
+      const nlohmann::json& accessor = doc["accessors"][index];
+      if (position) {  // bounds over every vertex, the implicit zeros included
+        glm::vec3 lo = decoded[0], hi = decoded[0];
+        for (const glm::vec3& d : decoded) {
+          lo = glm::min(lo, d);
+          hi = glm::max(hi, d);
+        }
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_EQ(accessor["min"][k], static_cast<double>(lo[k])) << what << " min";
+          EXPECT_EQ(accessor["max"][k], static_cast<double>(hi[k])) << what << " max";
+        }
+      }
+      if (!accessor.contains("sparse")) continue;
+      EXPECT_FALSE(accessor.contains("bufferView")) << what << ": the base is all zeros";
+      const nlohmann::json& sparse = accessor["sparse"];
+      EXPECT_GE(sparse["count"], 1) << what;
+      EXPECT_LT(sparse["count"], accessor["count"]) << what;
+      EXPECT_EQ(sparse["indices"]["componentType"], mesh.vertex_count() <= 65535 ? 5123 : 5125)
+          << what;
+      for (const nlohmann::json* ref : {&sparse["indices"], &sparse["values"]}) {
+        const nlohmann::json& view = doc["bufferViews"][(*ref)["bufferView"].get<size_t>()];
+        EXPECT_FALSE(view.contains("target")) << what;
+        EXPECT_EQ(view.value("byteOffset", size_t{0}) % 4, 0u) << what;
+      }
+      // With the decoder's check that indices increase, the deltas matching and the count
+      // being the moved count mean the sparse set lists exactly the vertices that move.
+      size_t moved = 0;
+      for (const glm::vec3& d : expected) moved += d != glm::vec3(0.0f) ? 1 : 0;
+      EXPECT_EQ(sparse["count"], moved) << what;
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -296,12 +490,69 @@ TEST(GltfIo, WritesSkinnedMeshAtSceneRootWithNamedTargets) {
   EXPECT_EQ(doc["accessors"][input]["max"][0], 1.0);
 }
 
+TEST(GltfIo, MorphTargetsAreSparseWhereFewVerticesMove) {
+  const Rig rig = BuildRig(MakeBoxWithStillAndSwellDesc());
+  std::vector<uint8_t> glb;
+  std::string error;
+  ASSERT_TRUE(WriteGlbMemory(rig, nullptr, &glb, &error)) << error;
+  ExpectTargetsDecodeToRig(rig, glb);
+
+  const nlohmann::json doc = GlbJson(glb);
+  const nlohmann::json& targets = doc["meshes"][0]["primitives"][0]["targets"];
+  ASSERT_EQ(targets.size(), 4u);
+  auto accessor = [&](size_t target, const char* attribute) -> const nlohmann::json& {
+    return doc["accessors"][targets[target][attribute].get<size_t>()];
+  };
+  // "smile" moves the four top vertices, "blink" two of them.
+  EXPECT_EQ(accessor(0, "POSITION")["sparse"]["count"], 4);
+  EXPECT_EQ(accessor(0, "NORMAL")["sparse"]["count"], 4);
+  EXPECT_EQ(accessor(1, "POSITION")["sparse"]["count"], 2);
+  // Every moved vertex of "smile" goes up 1 cm; the unmoved ones make the minimum 0.
+  EXPECT_EQ(accessor(0, "POSITION")["min"][1], 0.0);
+  EXPECT_EQ(accessor(0, "POSITION")["max"][1], static_cast<double>(0.01f));
+  // "still" moves nothing: zeros, with no data at all.
+  for (const char* attribute : {"POSITION", "NORMAL"}) {
+    EXPECT_FALSE(accessor(2, attribute).contains("bufferView")) << attribute;
+    EXPECT_FALSE(accessor(2, attribute).contains("sparse")) << attribute;
+  }
+  EXPECT_EQ(accessor(2, "POSITION")["min"], nlohmann::json({0.0, 0.0, 0.0}));
+  // "swell" moves every vertex, where dense is the smaller; its normals move on half.
+  EXPECT_TRUE(accessor(3, "POSITION").contains("bufferView"));
+  EXPECT_FALSE(accessor(3, "POSITION").contains("sparse"));
+  EXPECT_EQ(accessor(3, "NORMAL")["sparse"]["count"], 4);
+
+  // The importer still reads the names.
+  RigDesc desc;
+  ASSERT_TRUE(LoadRigDescFromGltfMemory(glb, &desc, &error)) << error;
+  ExpectSameRig(rig, BuildRig(std::move(desc)));
+}
+
+TEST(GltfIo, SparseIndicesAre32BitPast65535Vertices) {
+  const Rig rig = BuildRig(MakeLongStripRigDesc());
+  std::vector<uint8_t> glb;
+  std::string error;
+  ASSERT_TRUE(WriteGlbMemory(rig, nullptr, &glb, &error)) << error;
+  ExpectTargetsDecodeToRig(rig, glb);
+  const nlohmann::json doc = GlbJson(glb);
+  const int position = doc["meshes"][0]["primitives"][0]["targets"][0]["POSITION"];
+  const nlohmann::json& sparse = doc["accessors"][position]["sparse"];
+  EXPECT_EQ(sparse["count"], 3);
+  EXPECT_EQ(sparse["indices"]["componentType"], 5125);
+}
+
 TEST(GltfIo, DefaultCharacterRoundTrip) {
   RigDesc desc = MakeDefaultCharacterDesc();
   if (desc.bones.empty()) GTEST_SKIP() << "the built-in character has no bones yet";
   ASSERT_TRUE(desc.mesh.has_value()) << "the built-in character is documented as skinned";
   const Rig rig = BuildRig(std::move(desc));
   ExpectSameRig(rig, RoundTrip(rig, "default_character.glb"));
+
+  std::vector<uint8_t> glb;
+  std::string error;
+  ASSERT_TRUE(WriteGlbMemory(rig, nullptr, &glb, &error)) << error;
+  ExpectTargetsDecodeToRig(rig, glb);
+  // Each face target moves a few per cent of the vertices; with dense deltas the file was 34 MB.
+  EXPECT_LT(glb.size(), size_t{8} << 20);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -591,15 +842,24 @@ TEST(GltfIoValidator, BakedFilesHaveNoErrors) {
     paths.push_back(OutputPath("gltf_io_validator_two_roots.glb"));
     ASSERT_TRUE(WriteGlbFile(rig, &recording, paths.back(), &error)) << error;
   }
+  // Morph targets as sparse, all-zero and dense accessors, with 16- and 32-bit indices.
+  paths.push_back(OutputPath("gltf_io_validator_still_swell.glb"));
+  ASSERT_TRUE(WriteGlbFile(BuildRig(MakeBoxWithStillAndSwellDesc()), nullptr, paths.back(), &error))
+      << error;
+  paths.push_back(OutputPath("gltf_io_validator_long_strip.glb"));
+  ASSERT_TRUE(WriteGlbFile(BuildRig(MakeLongStripRigDesc()), nullptr, paths.back(), &error))
+      << error;
 
-  const char* node = std::getenv("ENLIVEN_NODE");
-  const char* script = std::getenv("ENLIVEN_GLTF_VALIDATOR");
+  // The environment wins; otherwise what CMake found when it configured the tests.
+  const char* node = EnvOr("ENLIVEN_NODE", ENLIVEN_NODE_DEFAULT);
+  const char* script = EnvOr("ENLIVEN_GLTF_VALIDATOR", ENLIVEN_GLTF_VALIDATOR_DEFAULT);
   if (!node || !*node || !script || !*script)
-    GTEST_SKIP() << "wrote " << paths[0] << " and " << paths[1]
+    GTEST_SKIP() << "wrote " << paths.size() << " files to " << ENLIVEN_TEST_OUTPUT_DIR
                  << "; set ENLIVEN_NODE (node executable) and ENLIVEN_GLTF_VALIDATOR "
                     "(tests/tools/validate_gltf.mjs), and ENLIVEN_GLTF_VALIDATOR_MODULES or "
                     "NODE_PATH (the folder holding gltf-validator) to validate them";
-  const char* modules = std::getenv("ENLIVEN_GLTF_VALIDATOR_MODULES");
+  const char* modules =
+      EnvOr("ENLIVEN_GLTF_VALIDATOR_MODULES", ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT);
   for (const std::string& path : paths) {
     std::string command = Quoted(node) + " " + Quoted(script);
     if (modules && *modules) command += " --modules " + Quoted(modules);
