@@ -14,8 +14,10 @@
 #include <glm/matrix.hpp>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <tuple>
 #include <unordered_set>
 #include <utility>
+#include <vector>
 
 #include "enliven/animation/gltf_io.h"
 #include "gltf_glb.h"
@@ -42,33 +44,41 @@ constexpr int kNoTarget = 0;
 // base colour) show as authored.
 constexpr float kRoughness = 0.8f;
 
-// One buffer, one buffer view per accessor, nothing interleaved: the validator then needs no
-// byteStride, and every view starts 4-byte aligned because every element size here is a
-// multiple of 4.
+// One buffer, one buffer view per accessor (or per sparse indices and values), nothing
+// interleaved: the validator then needs no byteStride, and every view starts 4-byte aligned
+// because the builder pads after each one.
 class BinaryBuilder {
  public:
   int AddAccessor(const void* data, size_t count, size_t element_size, int component_type,
                   const char* type, int target, json min = nullptr, json max = nullptr) {
+    json accessor = {{"bufferView", AddView(data, count * element_size, target)},
+                     {"componentType", component_type},
+                     {"count", count},
+                     {"type", type}};
+    return PushAccessor(std::move(accessor), std::move(min), std::move(max));
+  }
+
+  // An accessor with no bufferView reads as all zeros (glTF 2.0 spec, 3.6.2.3 "Sparse
+  // Accessors"); `sparse`, when not null, overrides some of them.
+  int AddZeroAccessor(size_t count, int component_type, const char* type, json sparse,
+                      json min = nullptr, json max = nullptr) {
+    json accessor = {{"componentType", component_type}, {"count", count}, {"type", type}};
+    if (!sparse.is_null()) accessor["sparse"] = std::move(sparse);
+    return PushAccessor(std::move(accessor), std::move(min), std::move(max));
+  }
+
+  int AddView(const void* data, size_t size, int target) {
     const size_t offset = bin_.size();
-    const size_t size = count * element_size;
     const auto* first = static_cast<const uint8_t*>(data);
     bin_.insert(bin_.end(), first, first + size);
     while (bin_.size() % 4 != 0) bin_.push_back(0);
 
     json view = {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", size}};
     // Vertex and index data only: the spec reserves targets for GPU buffers, and the validator
-    // flags a target on animation or inverse-bind-matrix data.
+    // flags a target on animation, inverse-bind-matrix or sparse data.
     if (target != kNoTarget) view["target"] = target;
     views_.push_back(std::move(view));
-
-    json accessor = {{"bufferView", views_.size() - 1},
-                     {"componentType", component_type},
-                     {"count", count},
-                     {"type", type}};
-    if (!min.is_null()) accessor["min"] = std::move(min);
-    if (!max.is_null()) accessor["max"] = std::move(max);
-    accessors_.push_back(std::move(accessor));
-    return static_cast<int>(accessors_.size() - 1);
+    return static_cast<int>(views_.size() - 1);
   }
 
   json& views() { return views_; }
@@ -76,6 +86,13 @@ class BinaryBuilder {
   std::vector<uint8_t>& bin() { return bin_; }
 
  private:
+  int PushAccessor(json accessor, json min, json max) {
+    if (!min.is_null()) accessor["min"] = std::move(min);
+    if (!max.is_null()) accessor["max"] = std::move(max);
+    accessors_.push_back(std::move(accessor));
+    return static_cast<int>(accessors_.size() - 1);
+  }
+
   json views_ = json::array();
   json accessors_ = json::array();
   std::vector<uint8_t> bin_;
@@ -105,6 +122,53 @@ int AddVec3(BinaryBuilder& b, const std::vector<glm::vec3>& values, int target, 
   auto [lo, hi] = Vec3Bounds(values);
   return b.AddAccessor(values.data(), values.size(), sizeof(glm::vec3), kComponentFloat, "VEC3",
                        target, std::move(lo), std::move(hi));
+}
+
+// A morph target moves a small part of the mesh (one of the built-in character's 52 targets
+// moves 1 to 19 % of its 25,000 vertices), so its deltas go out as a sparse accessor: the
+// indices of the vertices that move and their deltas, over an implicit all-zero base. A
+// vertex counts as moved when its delta is not exactly zero, so decoding gives back the input.
+// Dense stays when it is the smaller (most vertices move).
+int AddMorphVec3(BinaryBuilder& b, const std::vector<glm::vec3>& deltas, bool bounds) {
+  const size_t n = deltas.size();
+  std::vector<uint32_t> moved;
+  for (size_t v = 0; v < n; ++v)
+    if (deltas[v] != glm::vec3(0.0f)) moved.push_back(static_cast<uint32_t>(v));
+
+  const bool short_indices = n <= std::numeric_limits<uint16_t>::max();
+  const size_t index_size = short_indices ? sizeof(uint16_t) : sizeof(uint32_t);
+  const size_t sparse_bytes = moved.size() * (index_size + sizeof(glm::vec3));
+  const size_t dense_bytes = n * sizeof(glm::vec3);
+  if (sparse_bytes >= dense_bytes) return AddVec3(b, deltas, kTargetArrayBuffer, bounds);
+
+  // min/max cover every element, the implicit zeros too; the deltas of unmoved vertices are
+  // zeros already, so the dense bounds are the right ones.
+  json lo = nullptr, hi = nullptr;
+  if (bounds) std::tie(lo, hi) = Vec3Bounds(deltas);
+  // sparse.count must be at least 1, so a target that moves nothing is a plain zero accessor.
+  if (moved.empty())
+    return b.AddZeroAccessor(n, kComponentFloat, "VEC3", nullptr, std::move(lo), std::move(hi));
+
+  std::vector<glm::vec3> values(moved.size());
+  for (size_t i = 0; i < moved.size(); ++i) values[i] = deltas[moved[i]];
+  int indices_view = 0;
+  if (short_indices) {
+    const std::vector<uint16_t> narrow(moved.begin(), moved.end());
+    indices_view = b.AddView(narrow.data(), narrow.size() * sizeof(uint16_t), kNoTarget);
+  } else {
+    indices_view = b.AddView(moved.data(), moved.size() * sizeof(uint32_t), kNoTarget);
+  }
+  // Sparse views take no target: the validator reads one as a second, conflicting use
+  // (BUFFER_VIEW_TARGET_OVERRIDE).
+  const int values_view = b.AddView(values.data(), values.size() * sizeof(glm::vec3), kNoTarget);
+  json sparse = {
+      {"count", moved.size()},
+      {"indices",
+       {{"bufferView", indices_view},
+        {"componentType", short_indices ? kComponentUnsignedShort : kComponentUnsignedInt}}},
+      {"values", {{"bufferView", values_view}}}};
+  return b.AddZeroAccessor(n, kComponentFloat, "VEC3", std::move(sparse), std::move(lo),
+                           std::move(hi));
 }
 
 bool AllFinite(const float* values, size_t count) {
@@ -343,9 +407,8 @@ bool WriteGlbMemory(const Rig& rig, const Recording* recording, std::vector<uint
     json targets = json::array();
     for (const MorphTarget& target : mesh.targets) {
       // POSITION min/max is required on morph targets too (glTF 2.0 spec, "Morph Targets").
-      json t = {{"POSITION", AddVec3(b, target.position_deltas, kTargetArrayBuffer, true)}};
-      if (!target.normal_deltas.empty())
-        t["NORMAL"] = AddVec3(b, target.normal_deltas, kTargetArrayBuffer, false);
+      json t = {{"POSITION", AddMorphVec3(b, target.position_deltas, true)}};
+      if (!target.normal_deltas.empty()) t["NORMAL"] = AddMorphVec3(b, target.normal_deltas, false);
       targets.push_back(std::move(t));
     }
     primitive["targets"] = std::move(targets);
