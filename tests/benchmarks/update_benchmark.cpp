@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
 // Per-character cost of the per-frame layer, single thread, on the built-in character.
-// The "ns_per_character" counter is the figure the docs and notes quote.
+// The "per_character" counter (seconds, SI-prefixed) is the figure the docs quote.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -10,12 +10,12 @@
 
 namespace {
 
-// Seconds per character-update, shown in ns: kIsRate over (n * 1e-9) items, inverted.
-void SetNsPerCharacter(benchmark::State& state, uint32_t n) {
+// Seconds per character update; the report prints it with an SI prefix ("23.4n" = 23.4 ns).
+void SetTimePerCharacter(benchmark::State& state, uint32_t n) {
   state.SetItemsProcessed(state.iterations() * n);
-  state.counters["ns_per_character"] =
-      benchmark::Counter(static_cast<double>(n) * 1e-9,
-                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_character"] = benchmark::Counter(
+      static_cast<double>(n),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 struct Crowd {
@@ -49,7 +49,7 @@ void BM_ContextUpdate(benchmark::State& state) {
     enl_context_update(crowd.ctx, 1.0f / 60.0f);
     benchmark::ClobberMemory();
   }
-  SetNsPerCharacter(state, n);
+  SetTimePerCharacter(state, n);
 }
 BENCHMARK(BM_ContextUpdate)->Arg(1)->Arg(100)->Arg(10000);
 
@@ -61,7 +61,7 @@ void BM_CharacterUpdateEach(benchmark::State& state) {
     for (enl_character c : crowd.chars) enl_character_update(crowd.ctx, c, 1.0f / 60.0f);
     benchmark::ClobberMemory();
   }
-  SetNsPerCharacter(state, n);
+  SetTimePerCharacter(state, n);
 }
 BENCHMARK(BM_CharacterUpdateEach)->Arg(1)->Arg(100)->Arg(10000);
 
@@ -76,7 +76,7 @@ void BM_UpdateAndReadWeights(benchmark::State& state) {
       enl_character_get_morph_weights(crowd.ctx, crowd.chars[i], out.data() + 64 * i, 64);
     benchmark::ClobberMemory();
   }
-  SetNsPerCharacter(state, n);
+  SetTimePerCharacter(state, n);
 }
 BENCHMARK(BM_UpdateAndReadWeights)->Arg(1)->Arg(100)->Arg(10000);
 
