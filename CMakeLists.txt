@@ -23,6 +23,7 @@ set(ENLIVEN_ASSETS_DIR "" CACHE PATH
 find_package(glm CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
+find_package(muparser CONFIG REQUIRED)
 # pcg-cpp (libpcg-cpp-dev) is header-only and ships no CMake config.
 find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
 add_library(pcg_cpp INTERFACE)

@@ -10,7 +10,7 @@ what="${1:-test}"
 build_dir="${BUILD_DIR:-build}"
 
 packages=(cmake make g++ pkg-config libglm-dev libtinygltf-dev nlohmann-json3-dev
-          libpcg-cpp-dev libcli11-dev)
+          libpcg-cpp-dev libcli11-dev libmuparser-dev)
 if [[ "$what" == "test" ]]; then
   packages+=(libgtest-dev libbenchmark-dev)
   # Node and npm run the Khronos glTF validator; a machine that has node already keeps it.
