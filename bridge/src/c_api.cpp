@@ -93,7 +93,8 @@ enl_result enl_context_update(enl_context* context, float dt) {
   constexpr const char* fn = "enl_context_update";
   ENL_TRY(CheckContext(context, fn));
   ENL_TRY(CheckDt(dt, fn));
-  context->characters.Update(0, context->characters.size(), dt);
+  if (!context->characters.Update(0, context->characters.size(), dt))
+    return Fail(ENL_ERROR_CAPACITY, "%s: too many updates of this context run at once", fn);
   return ENL_OK;
 }
 
@@ -106,7 +107,9 @@ enl_result enl_context_update_range(enl_context* context, uint32_t first, uint32
   if (first > size || count > size - first)
     return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: range [%u, %u + %u) is past the %u characters",
                 fn, first, first, count, size);
-  context->characters.Update(first, count, dt);
+  if (!context->characters.Update(first, count, dt))
+    return Fail(ENL_ERROR_CAPACITY, "%s: more than %u updates of this context run at once", fn,
+                CharacterPool::kMaxConcurrentUpdates);
   return ENL_OK;
 }
 

@@ -80,7 +80,8 @@ enl_result enl_character_update(enl_context* context, enl_character character, f
   uint32_t i;
   ENL_TRY(ResolveCharacter(context, character, fn, &i));
   ENL_TRY(CheckDt(dt, fn));
-  context->characters.Update(i, 1, dt);
+  if (!context->characters.Update(i, 1, dt))
+    return Fail(ENL_ERROR_CAPACITY, "%s: too many updates of this context run at once", fn);
   return ENL_OK;
 }
 
@@ -96,7 +97,8 @@ enl_result enl_update_characters(enl_context* context, const enl_character* char
       return Fail(ENL_ERROR_INVALID_HANDLE, "%s: characters[%u] (0x%08x) is not alive", fn, k,
                   characters[k].id);
   for (uint32_t k = 0; k < count; ++k)
-    context->characters.Update(context->characters.Resolve(characters[k].id), 1, dt);
+    if (!context->characters.Update(context->characters.Resolve(characters[k].id), 1, dt))
+      return Fail(ENL_ERROR_CAPACITY, "%s: too many updates of this context run at once", fn);
   return ENL_OK;
 }
 
@@ -146,7 +148,7 @@ enl_result enl_character_get_bone_count(const enl_context* context, enl_characte
   uint32_t i;
   ENL_TRY(ResolveCharacter(context, character, fn, &i));
   ENL_TRY(CheckPointer(out_count, "out_count", fn));
-  *out_count = static_cast<uint32_t>(context->characters.pose(i).offsets.size());
+  *out_count = context->characters.pose(i).bone_count();
   return ENL_OK;
 }
 
@@ -175,7 +177,7 @@ enl_result enl_character_get_bone_poses(const enl_context* context, enl_characte
                 static_cast<int>(space));
   const auto& pose = context->characters.pose(i);
   const auto& rig = *pose.rig;
-  const uint32_t n = static_cast<uint32_t>(pose.offsets.size());
+  const uint32_t n = pose.bone_count();
   if (n == 0) return ENL_OK;
   ENL_TRY(CheckPointer(out_poses, "out_poses", fn));
   if (capacity < n)

@@ -58,8 +58,10 @@ enl_result enl_recorder_capture(enl_recorder* recorder) {
                        pose.weights.begin() + pose.morph_count());
     const auto bones = recorder->rig->rig.bones();
     for (size_t b = 0; b < rec.bones.size(); ++b) {
-      rec.transforms.push_back(
-          enliven::animation::ApplyOffset(bones[rec.bones[b]].rest, pose.offsets[b]));
+      // Bones the engine posed itself are recorded as it posed them, so that a bake
+      // shows them (the demo's bending arm).
+      const auto& offset = pose.has_input[b] ? pose.inputs[b] : pose.offsets[b];
+      rec.transforms.push_back(enliven::animation::ApplyOffset(bones[rec.bones[b]].rest, offset));
     }
   } catch (const std::bad_alloc&) {
     return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory after %zu frames", fn,

@@ -5,11 +5,20 @@
 #include <algorithm>
 
 #include "enliven/mood/drive_mapping.h"
+#include "expression_channels.h"
 
 namespace enliven::bridge {
 namespace {
 constexpr uint32_t kSlotMask = (1u << CharacterPool::kSlotBits) - 1;
 constexpr uint32_t kGenerationMask = 0xFFFu;
+
+using animation::MorphChannel;
+
+// The morph channels the body writes each frame, in the order of morph_index_.
+constexpr MorphChannel kWrittenMorphs[7] = {
+    MorphChannel::kEyeBlinkLeft,   MorphChannel::kEyeBlinkRight,   MorphChannel::kBrowInnerUp,
+    MorphChannel::kBrowDownLeft,   MorphChannel::kBrowDownRight,   MorphChannel::kMouthSmileLeft,
+    MorphChannel::kMouthSmileRight};
 
 // Moves the last element into position i and drops the last.
 template <typename V>
@@ -23,6 +32,20 @@ int32_t WeightIndex(int32_t bound, uint32_t morph_count) {
   // needs no branch.
   return bound >= 0 ? bound : static_cast<int32_t>(morph_count);
 }
+
+template <typename T>
+std::span<T> Slice(std::vector<T, HookAllocator<T>>& v, uint32_t first, uint32_t count) {
+  return std::span<T>(v.data() + first, count);
+}
+
+// Tries to take one of the bits of `busy`; returns its index or -1.
+int AcquireBit(std::atomic<uint32_t>& busy, uint32_t count) {
+  for (uint32_t b = 0; b < count; ++b) {
+    const uint32_t bit = 1u << b;
+    if ((busy.fetch_or(bit, std::memory_order_acquire) & bit) == 0) return static_cast<int>(b);
+  }
+  return -1;
+}
 }  // namespace
 
 CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
@@ -34,14 +57,23 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
       dense_slot_(HookAllocator<uint32_t>(hooks)),
       ai_(HookAllocator<mood::AiState>(hooks)),
       base_(HookAllocator<mood::BaseDrives>(hooks)),
+      breathing_drives_(HookAllocator<animation::BreathingDrives>(hooks)),
+      grip_drives_(HookAllocator<animation::GripDrives>(hooks)),
+      noise_drives_(HookAllocator<animation::IdleNoiseDrives>(hooks)),
       blink_drives_(HookAllocator<animation::BlinkDrives>(hooks)),
       blink_(HookAllocator<animation::BlinkState>(hooks)),
       blink_left_(HookAllocator<float>(hooks)),
       blink_right_(HookAllocator<float>(hooks)),
-      bind_blink_left_(HookAllocator<int32_t>(hooks)),
-      bind_blink_right_(HookAllocator<int32_t>(hooks)),
+      breathing_(HookAllocator<animation::BreathingState>(hooks)),
+      breathing_out_(HookAllocator<animation::BreathingOutput>(hooks)),
+      grip_(HookAllocator<animation::GripState>(hooks)),
+      grip_out_(HookAllocator<animation::GripOutput>(hooks)),
+      noise_(HookAllocator<animation::IdleNoiseState>(hooks)),
+      noise_out_(HookAllocator<animation::IdleNoiseOutput>(hooks)),
+      morph_index_(HookAllocator<std::array<int32_t, 7>>(hooks)),
       weights_(HookAllocator<float*>(hooks)),
       time_(HookAllocator<double>(hooks)),
+      expression_set_(HookAllocator<uint32_t>(hooks)),
       pose_(HookAllocator<PoseBuffers>(hooks)) {
   // Reserve everything now: creating a character never reallocates these arrays, so
   // spans and pointers into them stay valid and creation cost stays flat.
@@ -51,15 +83,25 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
   dense_slot_.reserve(capacity_);
   ai_.reserve(capacity_);
   base_.reserve(capacity_);
+  breathing_drives_.reserve(capacity_);
+  grip_drives_.reserve(capacity_);
+  noise_drives_.reserve(capacity_);
   blink_drives_.reserve(capacity_);
   blink_.reserve(capacity_);
   blink_left_.reserve(capacity_);
   blink_right_.reserve(capacity_);
-  bind_blink_left_.reserve(capacity_);
-  bind_blink_right_.reserve(capacity_);
+  breathing_.reserve(capacity_);
+  breathing_out_.reserve(capacity_);
+  grip_.reserve(capacity_);
+  grip_out_.reserve(capacity_);
+  noise_.reserve(capacity_);
+  noise_out_.reserve(capacity_);
+  morph_index_.reserve(capacity_);
   weights_.reserve(capacity_);
   time_.reserve(capacity_);
+  expression_set_.reserve(capacity_);
   pose_.reserve(capacity_);
+  expression_sets_.reserve(kMaxExpressionSets);
 }
 
 uint32_t CharacterPool::Resolve(uint32_t id) const {
@@ -78,7 +120,9 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   const RigEntry& rig = *setup.rig;
   pose.rig = setup.rig;
   pose.weights.assign(rig.rig.morph_names().size() + 1, 0.0f);
-  pose.offsets.assign(rig.driven_bones.size(), animation::Transform{});
+  pose.offsets.assign(rig.driven_bones.size() + 1, animation::Transform{});
+  pose.inputs.assign(rig.driven_bones.size() + 1, animation::Transform{});
+  pose.has_input.assign(rig.driven_bones.size() + 1, 0);
 
   uint32_t slot;
   if (!free_slots_.empty()) {
@@ -99,17 +143,26 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   mood::BaseDrives base;
   base.blink_rate_per_min = setup.blink_rate_per_min;
   base_.push_back(base);
+  breathing_drives_.push_back(animation::BreathingDrives{});
+  grip_drives_.push_back(animation::GripDrives{});
+  noise_drives_.push_back(animation::IdleNoiseDrives{});
   blink_drives_.push_back(animation::BlinkDrives{});
   blink_.push_back(animation::MakeBlinkState(seed, blink_params_));
   blink_left_.push_back(0.0f);
   blink_right_.push_back(0.0f);
-  const uint32_t morphs = pose.morph_count();
-  using animation::MorphChannel;
-  bind_blink_left_.push_back(
-      WeightIndex(rig.binding.morph[static_cast<int>(MorphChannel::kEyeBlinkLeft)], morphs));
-  bind_blink_right_.push_back(
-      WeightIndex(rig.binding.morph[static_cast<int>(MorphChannel::kEyeBlinkRight)], morphs));
+  breathing_.push_back(animation::MakeBreathingState(seed, breathing_params_));
+  breathing_out_.push_back(animation::BreathingOutput{});
+  grip_.push_back(animation::MakeGripState(seed, grip_params_));
+  grip_out_.push_back(animation::GripOutput{});
+  noise_.push_back(animation::MakeIdleNoiseState(seed, noise_params_));
+  noise_out_.push_back(animation::IdleNoiseOutput{});
+  std::array<int32_t, 7> morphs;
+  for (size_t k = 0; k < morphs.size(); ++k)
+    morphs[k] = WeightIndex(rig.binding.morph[static_cast<int>(kWrittenMorphs[k])],
+                            pose.morph_count());
+  morph_index_.push_back(morphs);
   time_.push_back(0.0);
+  expression_set_.push_back(0);
   pose_.push_back(std::move(pose));
   weights_.push_back(pose_.back().weights.data());
   return (slot_generation_[slot] << kSlotBits) | (slot + 1);
@@ -121,14 +174,23 @@ void CharacterPool::Destroy(uint32_t dense) {
   SwapRemove(dense_slot_, dense);
   SwapRemove(ai_, dense);
   SwapRemove(base_, dense);
+  SwapRemove(breathing_drives_, dense);
+  SwapRemove(grip_drives_, dense);
+  SwapRemove(noise_drives_, dense);
   SwapRemove(blink_drives_, dense);
   SwapRemove(blink_, dense);
   SwapRemove(blink_left_, dense);
   SwapRemove(blink_right_, dense);
-  SwapRemove(bind_blink_left_, dense);
-  SwapRemove(bind_blink_right_, dense);
+  SwapRemove(breathing_, dense);
+  SwapRemove(breathing_out_, dense);
+  SwapRemove(grip_, dense);
+  SwapRemove(grip_out_, dense);
+  SwapRemove(noise_, dense);
+  SwapRemove(noise_out_, dense);
+  SwapRemove(morph_index_, dense);
   SwapRemove(weights_, dense);
   SwapRemove(time_, dense);
+  SwapRemove(expression_set_, dense);
   SwapRemove(pose_, dense);
   if (moved_slot != slot) slot_dense_[moved_slot] = dense;
   slot_dense_[slot] = kInvalid;
@@ -136,32 +198,185 @@ void CharacterPool::Destroy(uint32_t dense) {
   free_slots_.push_back(slot);
 }
 
-void CharacterPool::Update(uint32_t first, uint32_t count, float dt) {
-  const std::span<const mood::AiState> ai(ai_.data() + first, count);
-  const std::span<const mood::BaseDrives> base(base_.data() + first, count);
-  const std::span<animation::BlinkDrives> blink_drives(blink_drives_.data() + first, count);
-  const std::span<float> left(blink_left_.data() + first, count);
-  const std::span<float> right(blink_right_.data() + first, count);
+bool CharacterPool::Update(uint32_t first, uint32_t count, float dt) {
+  const int update_slot = AcquireBit(busy_updates_, kMaxConcurrentUpdates);
+  if (update_slot < 0) return false;
+  const std::span<animation::BlinkDrives> blink_drives = Slice(blink_drives_, first, count);
 
-  // 1. AI state -> drives.
-  mood::DriveMappingJob{ai, base, blink_drives}.Run();
-  // 2. Drives -> controllers.
+  // 1. AI state -> drives. The body drives are set directly for now; the mood layer's
+  //    profiles will map state onto them as it maps the blink rate.
+  mood::DriveMappingJob{Slice(ai_, first, count), Slice(base_, first, count), blink_drives}.Run();
+  // 2. Drives -> controllers, each over the whole range.
   animation::BlinkJob blink;
   blink.dt = dt;
   blink.params = &blink_params_;
   blink.drives = blink_drives;
-  blink.states = std::span<animation::BlinkState>(blink_.data() + first, count);
-  blink.out_left = left;
-  blink.out_right = right;
+  blink.states = Slice(blink_, first, count);
+  blink.out_left = Slice(blink_left_, first, count);
+  blink.out_right = Slice(blink_right_, first, count);
   blink.Run();
+  animation::BreathingJob{dt, &breathing_params_, Slice(breathing_drives_, first, count),
+                          Slice(breathing_, first, count), Slice(breathing_out_, first, count)}
+      .Run();
+  animation::GripJob{dt, &grip_params_, Slice(grip_drives_, first, count),
+                     Slice(grip_, first, count), Slice(grip_out_, first, count)}
+      .Run();
+  animation::IdleNoiseJob{dt, &noise_params_, Slice(noise_drives_, first, count),
+                          Slice(noise_, first, count), Slice(noise_out_, first, count)}
+      .Run();
   // 3. Controllers -> pose: scatter channel values to the indices bound at creation.
   for (uint32_t k = 0; k < count; ++k) {
     const uint32_t i = first + k;
     float* w = weights_[i];
-    w[bind_blink_left_[i]] = left[k];
-    w[bind_blink_right_[i]] = right[k];
+    const std::array<int32_t, 7>& m = morph_index_[i];
+    const animation::IdleNoiseOutput& n = noise_out_[i];
+    w[m[0]] = blink_left_[i];
+    w[m[1]] = blink_right_[i];
+    w[m[2]] = n.brow_inner_up;
+    w[m[3]] = n.brow_down_left;
+    w[m[4]] = n.brow_down_right;
+    w[m[5]] = n.mouth_smile_left;
+    w[m[6]] = n.mouth_smile_right;
+    PoseBuffers& pose = pose_[i];
+    ComposeBodyPose(pose.rig->body, breathing_out_[i], grip_out_[i], n, pose.offsets.data());
     time_[i] += dt;
   }
+  // 4. Channel expressions, after every controller.
+  if (!expression_sets_.empty()) RunExpressions(first, count, static_cast<uint32_t>(update_slot));
+  busy_updates_.fetch_and(~(1u << update_slot), std::memory_order_release);
+  return true;
+}
+
+}  // namespace enliven::bridge
+
+namespace enliven::bridge {
+namespace {
+
+// Reads channel `id` of one character (expression_channels.h's layout).
+float ReadChannel(const PoseBuffers& pose, const animation::BreathingOutput& breathing,
+                  const animation::GripOutput& grip, double time, int32_t id) {
+  const RigEntry& rig = *pose.rig;
+  if (id < kMorphChannelBase) {
+    const int32_t role = id / kBoneComponentCount;
+    const auto component = static_cast<BoneComponent>(id % kBoneComponentCount);
+    const int16_t slot = rig.body.slot[static_cast<size_t>(role)];
+    const animation::Transform& t = pose.has_input[slot] ? pose.inputs[slot] : pose.offsets[slot];
+    return ReadBoneComponent(t, component);
+  }
+  if (id < kStateChannelBase) {
+    const int32_t bound = rig.binding.morph[static_cast<size_t>(id - kMorphChannelBase)];
+    return bound >= 0 ? pose.weights[static_cast<size_t>(bound)] : 0.0f;
+  }
+  switch (static_cast<StateChannel>(id - kStateChannelBase)) {
+    case StateChannel::kTime: return static_cast<float>(time);
+    case StateChannel::kBreathRate: return breathing.rate_per_min;
+    case StateChannel::kBreathPhase: return breathing.phase;
+    case StateChannel::kBreathLung: return breathing.lung;
+    case StateChannel::kGripLeft: return grip.effective_tension[0];
+    case StateChannel::kGripRight: return grip.effective_tension[1];
+    case StateChannel::kCount: break;
+  }
+  return 0.0f;
+}
+
+void WriteChannel(PoseBuffers& pose, int32_t id, float value) {
+  const RigEntry& rig = *pose.rig;
+  if (id < kMorphChannelBase) {
+    const int32_t role = id / kBoneComponentCount;
+    const int16_t slot = rig.body.slot[static_cast<size_t>(role)];
+    WriteBoneComponent(pose.offsets[slot], static_cast<BoneComponent>(id % kBoneComponentCount),
+                       value);
+  } else if (id < kStateChannelBase) {
+    const int32_t bound = rig.binding.morph[static_cast<size_t>(id - kMorphChannelBase)];
+    if (bound >= 0) pose.weights[static_cast<size_t>(bound)] = std::clamp(value, 0.0f, 1.0f);
+  }
+}
+
+// Puts the channels a set wrote back to rest, so that removing an expression does not
+// leave its last value behind.
+void ResetOutputs(PoseBuffers& pose, const animation::ExpressionSet& set) {
+  for (int32_t id : set.outputs()) {
+    if (id < kMorphChannelBase) {
+      const int16_t slot = pose.rig->body.slot[static_cast<size_t>(id / kBoneComponentCount)];
+      const auto c = static_cast<BoneComponent>(id % kBoneComponentCount);
+      const float rest = c == BoneComponent::kScale || c == BoneComponent::kSx ||
+                                 c == BoneComponent::kSy || c == BoneComponent::kSz
+                             ? 1.0f
+                             : 0.0f;
+      WriteBoneComponent(pose.offsets[slot], c, rest);
+    } else {
+      WriteChannel(pose, id, 0.0f);
+    }
+  }
+}
+
+}  // namespace
+
+void CharacterPool::RunExpressions(uint32_t first, uint32_t count, uint32_t update_slot) {
+  for (uint32_t i = first; i < first + count; ++i) {
+    const uint32_t id = expression_set_[i];
+    if (id == 0) continue;
+    ExpressionSlot& slot = expression_sets_[id - 1];
+    animation::ExpressionEvaluator& ev = *slot.evaluators[update_slot];
+    PoseBuffers& pose = pose_[i];
+    for (int32_t ch : slot.set->inputs())
+      ev.input(ch)[0] = ReadChannel(pose, breathing_out_[i], grip_out_[i], time_[i], ch);
+    ev.Evaluate(1);
+    for (int32_t ch : slot.set->outputs()) WriteChannel(pose, ch, ev.output(ch)[0]);
+  }
+}
+
+// Expression-set ids: (generation << 8) | (slot + 1), like character handles.
+constexpr uint32_t kSetSlotBits = 8;
+constexpr uint32_t kSetSlotMask = (1u << kSetSlotBits) - 1;
+
+uint32_t CharacterPool::AddExpressionSet(std::shared_ptr<const animation::ExpressionSet> set) {
+  size_t k = 0;
+  while (k < expression_sets_.size() && expression_sets_[k].set) ++k;
+  if (k == expression_sets_.size() && k >= kMaxExpressionSets) return 0;
+  ExpressionSlot slot;
+  for (auto& ev : slot.evaluators) ev = std::make_unique<animation::ExpressionEvaluator>(set, 1);
+  slot.set = std::move(set);
+  if (k == expression_sets_.size()) {
+    expression_sets_.push_back(std::move(slot));
+  } else {
+    slot.generation = expression_sets_[k].generation;
+    expression_sets_[k] = std::move(slot);
+  }
+  return (expression_sets_[k].generation << kSetSlotBits) | static_cast<uint32_t>(k + 1);
+}
+
+uint32_t CharacterPool::ExpressionSlotOf(uint32_t id) const {
+  const uint32_t k = (id & kSetSlotMask);
+  if (k == 0 || k > expression_sets_.size()) return kInvalid;
+  const ExpressionSlot& slot = expression_sets_[k - 1];
+  if (!slot.set || slot.generation != (id >> kSetSlotBits)) return kInvalid;
+  return k - 1;
+}
+
+bool CharacterPool::RemoveExpressionSet(uint32_t id) {
+  const uint32_t k = ExpressionSlotOf(id);
+  if (k == kInvalid) return false;
+  for (uint32_t i = 0; i < size(); ++i)
+    if (expression_set_[i] == k + 1) SetExpressions(i, 0);
+  const uint32_t generation = (expression_sets_[k].generation + 1) & 0xFFFFFFu;
+  expression_sets_[k] = ExpressionSlot{};
+  expression_sets_[k].generation = generation;
+  return true;
+}
+
+bool CharacterPool::SetExpressions(uint32_t dense, uint32_t id) {
+  uint32_t slot_plus_one = 0;
+  if (id != 0) {
+    const uint32_t k = ExpressionSlotOf(id);
+    if (k == kInvalid) return false;
+    slot_plus_one = k + 1;
+  }
+  const uint32_t old = expression_set_[dense];
+  if (old != 0 && old != slot_plus_one)
+    ResetOutputs(pose_[dense], *expression_sets_[old - 1].set);
+  expression_set_[dense] = slot_plus_one;
+  return true;
 }
 
 }  // namespace enliven::bridge

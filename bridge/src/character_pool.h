@@ -4,16 +4,23 @@
 
 // The characters of a context, composed of mood and animation state, kept as flat arrays
 // indexed by a dense character index (structure of arrays). One frame is one pass over a
-// range of them: AI state -> drives -> controllers -> pose. Handles map to dense indices
-// through a slot table with generations, so destroyed handles are detected and
-// destroying swaps the last character into the hole.
+// range of them: AI state -> drives -> controllers -> pose -> channel expressions.
+// Handles map to dense indices through a slot table with generations, so destroyed
+// handles are detected and destroying swaps the last character into the hole.
 
+#include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <vector>
 
+#include "body_pose.h"
 #include "enliven/animation/binding.h"
 #include "enliven/animation/blink.h"
+#include "enliven/animation/breathing.h"
+#include "enliven/animation/expressions.h"
+#include "enliven/animation/grip.h"
+#include "enliven/animation/idle_noise.h"
 #include "enliven/animation/rig.h"
 #include "enliven/mood/ai_state.h"
 #include "hook_allocator.h"
@@ -25,16 +32,29 @@ struct RigEntry {
   animation::Rig rig;
   animation::RigBinding binding;
   std::vector<int32_t> driven_bones;  ///< Rig bone indices the pose carries, in role order.
+  BodyBinding body;
 };
 
 /// A character's output buffers, allocated once at creation.
 struct PoseBuffers {
-  std::shared_ptr<const RigEntry> rig;
-  std::vector<float, HookAllocator<float>> weights;  ///< morph count + 1 scratch slot.
-  std::vector<animation::Transform, HookAllocator<animation::Transform>> offsets;  ///< Per driven bone.
+  template <typename T>
+  using Vec = std::vector<T, HookAllocator<T>>;
 
-  explicit PoseBuffers(const Hooks* h) : weights(HookAllocator<float>(h)), offsets(HookAllocator<animation::Transform>(h)) {}
+  std::shared_ptr<const RigEntry> rig;
+  Vec<float> weights;                 ///< morph count + 1 scratch slot.
+  Vec<animation::Transform> offsets;  ///< Per driven bone + 1 scratch slot.
+  /// Bone poses the engine fed in (as offsets from rest), per driven bone; expressions
+  /// read them instead of Enliven's own where `has_input` is set.
+  Vec<animation::Transform> inputs;
+  Vec<uint8_t> has_input;
+
+  explicit PoseBuffers(const Hooks* h)
+      : weights(HookAllocator<float>(h)),
+        offsets(HookAllocator<animation::Transform>(h)),
+        inputs(HookAllocator<animation::Transform>(h)),
+        has_input(HookAllocator<uint8_t>(h)) {}
   uint32_t morph_count() const { return static_cast<uint32_t>(weights.size() - 1); }
+  uint32_t bone_count() const { return static_cast<uint32_t>(offsets.size() - 1); }
 };
 
 struct CharacterSetup {
@@ -48,6 +68,10 @@ class CharacterPool {
   static constexpr uint32_t kInvalid = 0xFFFFFFFFu;
   static constexpr uint32_t kSlotBits = 20;
   static constexpr uint32_t kMaxCapacity = (1u << kSlotBits) - 1;
+  /// How many enl_context_update_range calls may run at once (one evaluator each).
+  static constexpr uint32_t kMaxConcurrentUpdates = 8;
+  /// Expression sets a context holds at once.
+  static constexpr uint32_t kMaxExpressionSets = 256;
 
   CharacterPool(const Hooks* hooks, uint32_t capacity);
 
@@ -60,25 +84,58 @@ class CharacterPool {
   /// The dense index of a handle id, or kInvalid.
   uint32_t Resolve(uint32_t id) const;
 
-  /// One frame for dense indices [first, first + count). Never allocates.
-  void Update(uint32_t first, uint32_t count, float dt);
+  /// One frame for dense indices [first, first + count). Never allocates or locks.
+  /// Returns false when kMaxConcurrentUpdates updates are already running.
+  bool Update(uint32_t first, uint32_t count, float dt);
 
   // Per-character access by dense index.
   mood::AiState& ai(uint32_t i) { return ai_[i]; }
   mood::BaseDrives& base(uint32_t i) { return base_[i]; }
+  animation::BreathingDrives& breathing_drives(uint32_t i) { return breathing_drives_[i]; }
+  animation::GripDrives& grip_drives(uint32_t i) { return grip_drives_[i]; }
+  animation::IdleNoiseDrives& noise_drives(uint32_t i) { return noise_drives_[i]; }
   animation::BlinkState& blink(uint32_t i) { return blink_[i]; }
   const animation::BlinkParams& blink_params() const { return blink_params_; }
+  const animation::BreathingOutput& breathing(uint32_t i) const { return breathing_out_[i]; }
+  const animation::BreathingState& breathing_state(uint32_t i) const { return breathing_[i]; }
+  const animation::GripOutput& grip(uint32_t i) const { return grip_out_[i]; }
   const PoseBuffers& pose(uint32_t i) const { return pose_[i]; }
+  PoseBuffers& mutable_pose(uint32_t i) { return pose_[i]; }
   double time(uint32_t i) const { return time_[i]; }
+
+  /// Expression sets: added once (allocates evaluators), then assigned to characters.
+  /// Returns the set's id (never 0), 0 when the table is full. May throw bad_alloc.
+  uint32_t AddExpressionSet(std::shared_ptr<const animation::ExpressionSet> set);
+  /// Removes a set; its characters stop evaluating it and their outputs go back to
+  /// rest. False for an id that is not alive.
+  bool RemoveExpressionSet(uint32_t id);
+  bool HasExpressionSet(uint32_t id) const { return ExpressionSlotOf(id) != kInvalid; }
+  /// Gives a character the set `id`, 0 for none. The channels the previous set wrote go
+  /// back to rest. False for an id that is not alive.
+  bool SetExpressions(uint32_t dense, uint32_t id);
 
  private:
   template <typename T>
   using Vec = std::vector<T, HookAllocator<T>>;
 
+  struct ExpressionSlot {
+    uint32_t generation = 0;
+    std::shared_ptr<const animation::ExpressionSet> set;
+    // One evaluator per concurrent update; each evaluates one character at a time.
+    std::array<std::unique_ptr<animation::ExpressionEvaluator>, kMaxConcurrentUpdates> evaluators;
+  };
+
+  void RunExpressions(uint32_t first, uint32_t count, uint32_t update_slot);
+  uint32_t ExpressionSlotOf(uint32_t id) const;
+
   const Hooks* hooks_;
   uint32_t capacity_;
   uint64_t created_ = 0;
   animation::BlinkParams blink_params_;
+  animation::BreathingParams breathing_params_;
+  animation::GripParams grip_params_;
+  animation::IdleNoiseParams noise_params_;
+  std::atomic<uint32_t> busy_updates_{0};  // one bit per running Update
 
   // Slot table. A handle id is (generation << kSlotBits) | (slot + 1): never 0, and a
   // destroyed handle's generation no longer matches (until it wraps after 4096 reuses).
@@ -90,15 +147,27 @@ class CharacterPool {
   Vec<uint32_t> dense_slot_;
   Vec<mood::AiState> ai_;
   Vec<mood::BaseDrives> base_;
+  Vec<animation::BreathingDrives> breathing_drives_;
+  Vec<animation::GripDrives> grip_drives_;
+  Vec<animation::IdleNoiseDrives> noise_drives_;
   Vec<animation::BlinkDrives> blink_drives_;
   Vec<animation::BlinkState> blink_;
   Vec<float> blink_left_;
   Vec<float> blink_right_;
-  Vec<int32_t> bind_blink_left_;   ///< Index into the weights, morph count when unbound.
-  Vec<int32_t> bind_blink_right_;
-  Vec<float*> weights_;            ///< pose_[i]->weights.data(), for the write pass.
+  Vec<animation::BreathingState> breathing_;
+  Vec<animation::BreathingOutput> breathing_out_;
+  Vec<animation::GripState> grip_;
+  Vec<animation::GripOutput> grip_out_;
+  Vec<animation::IdleNoiseState> noise_;
+  Vec<animation::IdleNoiseOutput> noise_out_;
+  /// Weight index per written morph channel (scratch when unbound), see kWrittenMorphs.
+  Vec<std::array<int32_t, 7>> morph_index_;
+  Vec<float*> weights_;  ///< pose_[i].weights.data(), for the write pass.
   Vec<double> time_;
+  Vec<uint32_t> expression_set_;  ///< Slot + 1 in expression_sets_; 0: none.
   Vec<PoseBuffers> pose_;  // Moving one keeps its buffers where they are.
+
+  std::vector<ExpressionSlot> expression_sets_;  // index = id - 1; null set: free
 };
 
 }  // namespace enliven::bridge

@@ -16,12 +16,6 @@ namespace {
 constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-// An out-of-range enum value, as a C caller can pass one.
-template <typename E>
-E BadEnum(int value) {
-  return static_cast<E>(value);
-}
-
 #define EXPECT_FAILS(call, code)                                              \
   do {                                                                        \
     EXPECT_EQ((call), (code));                                                \
@@ -320,7 +314,7 @@ TEST(CApiHandles, DestroySwapsButOtherHandlesStayValid) {
   EXPECT_EQ(enl_character_update(f.context(), again, 0.1f), ENL_OK);
 }
 
-TEST(CApiPose, WeightsAreInRangeAndBonesStartAtRest) {
+TEST(CApiPose, WeightsStayInRangeAndLocalIsRestTimesOffset) {
   CharacterFixture f;
   const enl_character c = f.Create(3);
   uint32_t nb = 0;
@@ -343,8 +337,10 @@ TEST(CApiPose, WeightsAreInRangeAndBonesStartAtRest) {
     ASSERT_EQ(enl_character_get_bone_name(f.context(), c, b, &name), ENL_OK);
     has_head |= std::string(name) == "head";
     EXPECT_EQ(local[b].bone_index, offset[b].bone_index);
-    EXPECT_FLOAT_EQ(offset[b].rotation[3], 1.0f);  // no bone controller yet: identity offset
-    EXPECT_FLOAT_EQ(offset[b].scale[0], 1.0f);
+    // The built-in rig's rest rotations are identity and its rest scales 1, so the local
+    // rotation and scale equal the offset's.
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(local[b].rotation[k], offset[b].rotation[k], 1e-6f);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(local[b].scale[k], offset[b].scale[k], 1e-6f);
     const float q = local[b].rotation[0] * local[b].rotation[0] +
                     local[b].rotation[1] * local[b].rotation[1] +
                     local[b].rotation[2] * local[b].rotation[2] +

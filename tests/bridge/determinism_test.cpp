@@ -24,6 +24,10 @@ std::vector<float> RunAll(CharacterFixture& f, const std::vector<enl_character>&
     for (enl_character c : chars) {
       const auto w = f.Weights(c);
       all.insert(all.end(), w.begin(), w.end());
+      for (const enl_bone_pose& b : f.Bones(c)) {
+        all.insert(all.end(), b.rotation, b.rotation + 4);
+        all.insert(all.end(), b.scale, b.scale + 3);
+      }
     }
   }
   return all;
@@ -71,6 +75,19 @@ TEST(Determinism, DifferentSeedsBlinkAtDifferentTimes) {
   EXPECT_LT(same, b1.size() / 3);
 }
 
+// Gives every character a channel expression, so that the threads also evaluate them.
+void AddExpressions(CharacterFixture& f, const std::vector<enl_character>& chars) {
+  enl_expression_desc d{};
+  d.output = "jawOpen";
+  d.expression = "0.2 * breath.lung + 0.1 * sin(time)";
+  d.min = 0.0f;
+  d.max = 1.0f;
+  d.has_limits = 1;
+  enl_expressions set{};
+  ASSERT_EQ(enl_expressions_create(f.context(), &d, 1, &set, nullptr), ENL_OK) << enl_last_error();
+  for (enl_character c : chars) ASSERT_EQ(enl_character_set_expressions(f.context(), c, set), ENL_OK);
+}
+
 TEST(Determinism, RangesOnTwoThreadsMatchOnePass) {
   CharacterFixture one(256), two(256);
   std::vector<enl_character> c1, c2;
@@ -78,6 +95,8 @@ TEST(Determinism, RangesOnTwoThreadsMatchOnePass) {
     c1.push_back(one.Create(s));
     c2.push_back(two.Create(s));
   }
+  AddExpressions(one, c1);
+  AddExpressions(two, c2);
   for (int frame = 0; frame < 600; ++frame) {
     ASSERT_EQ(enl_context_update(one.context(), 1.0f / 30.0f), ENL_OK);
     enl_result r1 = ENL_OK, r2 = ENL_OK;
@@ -88,7 +107,12 @@ TEST(Determinism, RangesOnTwoThreadsMatchOnePass) {
     ASSERT_EQ(r1, ENL_OK);
     ASSERT_EQ(r2, ENL_OK);
   }
-  for (size_t i = 0; i < c1.size(); ++i) EXPECT_EQ(one.Weights(c1[i]), two.Weights(c2[i]));
+  for (size_t i = 0; i < c1.size(); ++i) {
+    EXPECT_EQ(one.Weights(c1[i]), two.Weights(c2[i]));
+    const auto b1 = one.Bones(c1[i]), b2 = two.Bones(c2[i]);
+    ASSERT_EQ(b1.size(), b2.size());
+    EXPECT_EQ(std::memcmp(b1.data(), b2.data(), b1.size() * sizeof(enl_bone_pose)), 0);
+  }
 }
 
 TEST(Determinism, BatchAndSingleUpdatesMatch) {

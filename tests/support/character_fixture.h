@@ -15,6 +15,12 @@
 
 namespace enliven::test {
 
+/// An out-of-range enum value, as a C caller can pass one.
+template <typename E>
+E BadEnum(int value) {
+  return static_cast<E>(value);
+}
+
 class CharacterFixture {
  public:
   explicit CharacterFixture(uint32_t max_characters = 1024) {
@@ -50,6 +56,26 @@ class CharacterFixture {
         return static_cast<int>(i);
     }
     return -1;
+  }
+
+  /// Index of a driven bone by name in the character's bone poses, -1 if absent.
+  int BoneIndex(enl_character c, const char* name) const {
+    uint32_t n = 0;
+    enl_character_get_bone_count(context_, c, &n);
+    for (uint32_t i = 0; i < n; ++i) {
+      const char* s = nullptr;
+      if (enl_character_get_bone_name(context_, c, i, &s) == ENL_OK && std::strcmp(s, name) == 0)
+        return static_cast<int>(i);
+    }
+    return -1;
+  }
+
+  std::vector<enl_bone_pose> Bones(enl_character c, enl_bone_space space = ENL_BONE_SPACE_OFFSET) const {
+    uint32_t n = 0;
+    enl_character_get_bone_count(context_, c, &n);
+    std::vector<enl_bone_pose> poses(n);
+    EXPECT_EQ(enl_character_get_bone_poses(context_, c, space, poses.data(), n), ENL_OK);
+    return poses;
   }
 
   std::vector<float> Weights(enl_character c) const {

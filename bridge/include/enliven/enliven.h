@@ -215,7 +215,9 @@ ENL_API enl_result enl_context_update(enl_context* context, float dt);
 /** Advances the characters with dense indices [first, first + count) of the context.
  * Disjoint ranges may run concurrently on different threads; the result is bit-identical
  * to one enl_context_update() call.
- * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (range past the character count, bad dt). */
+ * At most 8 updates of one context may run at once.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (range past the character count, bad dt),
+ *   ENL_ERROR_CAPACITY (more than 8 concurrent updates). */
 ENL_API enl_result enl_context_update_range(enl_context* context, uint32_t first,
                                             uint32_t count, float dt);
 
@@ -321,6 +323,112 @@ typedef enum enl_conversation_mode {
 ENL_API enl_result enl_character_set_conversation_mode(enl_context* context,
                                                        enl_character character,
                                                        enl_conversation_mode mode);
+
+/* ---- Body: breathing, grip, idle noise -------------------------------------------- */
+
+/** Sets the breathing drives (docs/breathing.md). The rate changes smoothly: the phase
+ * never jumps. Default 13.2 breaths/min (resting adults) and depth 1.
+ * @param breaths_per_minute [Limit: 4..40]
+ * @param depth amplitude multiplier of the breastbone scale, chest and shoulder motion.
+ *   [Limit: 0..3]
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE. */
+ENL_API enl_result enl_character_set_breathing(enl_context* context, enl_character character,
+                                               float breaths_per_minute, float depth);
+
+/** The current breath, e.g. to sync a breathing sound. */
+typedef struct enl_breathing_state {
+  float phase;          /**< [0, 1): 0 = start of inhalation. */
+  float rate_per_min;   /**< Effective rate of this breath (drive with its variation). */
+  float lung;           /**< [0, 1] lung-volume-like wave (1 = end of inhalation). */
+  int32_t sigh;         /**< 1 while this breath is a sigh. */
+} enl_breathing_state;
+
+ENL_API enl_result enl_character_get_breathing(const enl_context* context,
+                                               enl_character character,
+                                               enl_breathing_state* out_state);
+
+typedef enum enl_hand { ENL_HAND_LEFT = 0, ENL_HAND_RIGHT = 1 } enl_hand;
+
+/** Sets a hand's grip tension: 0 a relaxed hand, 1 a fist. The hand eases there and keeps
+ * clenching and releasing a little around it. Default 0.2. [Limit: 0..1] */
+ENL_API enl_result enl_character_set_grip(enl_context* context, enl_character character,
+                                          enl_hand hand, float tension);
+
+/** Says the hand holds an object (holding = 1) whose grip pose is `hold_tension`: the
+ * fingers then stay on that pose and tension only modulates around it. holding = 0
+ * releases it. @param hold_tension [Limit: 0..1] */
+ENL_API enl_result enl_character_set_grip_hold(enl_context* context, enl_character character,
+                                               enl_hand hand, int32_t holding,
+                                               float hold_tension);
+
+/** Sets the idle noise drives: amplitude multiplier (1: head about 1.5 degrees) and
+ * frequency multiplier (1: about 0.3 Hz). [Limit: amplitude 0..5, frequency 0.1..5] */
+ENL_API enl_result enl_character_set_idle_noise(enl_context* context, enl_character character,
+                                                float amplitude, float frequency_scale);
+
+/** Feeds the engine's own pose of some bones this frame (e.g. a forearm posed by IK), for
+ * channel expressions to read. `bone_index` is the rig's bone index and must be one of the
+ * character's driven bones (enl_character_get_bone_name). The values stay until replaced
+ * or cleared. @param space LOCAL: full local transforms; OFFSET: offsets from rest.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (bone not driven, non-finite values), ... */
+ENL_API enl_result enl_character_set_input_bones(enl_context* context, enl_character character,
+                                                 enl_bone_space space,
+                                                 const enl_bone_pose* poses, uint32_t count);
+
+/** Forgets every bone pose fed with enl_character_set_input_bones. */
+ENL_API enl_result enl_character_clear_input_bones(enl_context* context,
+                                                   enl_character character);
+
+/* ---- Channel expressions ---------------------------------------------------------- */
+
+/** A compiled set of channel expressions (docs/expressions.md), valid in its context. */
+typedef struct enl_expressions {
+  uint32_t id;
+} enl_expressions;
+
+/** One expression: `output = expression`, the result clamped to [min, max]. */
+typedef struct enl_expression_desc {
+  const char* output;      /**< A writable channel, e.g. "leftBiceps.scale". */
+  const char* expression;  /**< e.g. "leftLowerArm.rotX / 240 + 1". */
+  float min;               /**< Limits, used when has_limits is non-zero. */
+  float max;
+  int32_t has_limits;
+} enl_expression_desc;
+
+/** Where compiling failed. */
+typedef struct enl_expression_error {
+  int32_t index;     /**< Which expression (-1: the set, e.g. a cycle or JSON syntax). */
+  int32_t position;  /**< 0-based character offset in it (JSON: byte offset), -1 if none. */
+} enl_expression_error;
+
+/** Compiles `count` expressions, checks names and orders them by dependency; a cycle,
+ * an unknown name or a syntax error refuses the whole set (nothing is half-applied), and
+ * enl_last_error() names the expression, the position and what was expected.
+ * @param out_error NULL or where to write the failing index and position.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_DATA, ENL_ERROR_CAPACITY. */
+ENL_API enl_result enl_expressions_create(enl_context* context,
+                                          const enl_expression_desc* expressions,
+                                          uint32_t count, enl_expressions* out_expressions,
+                                          enl_expression_error* out_error);
+
+/** The same from a JSON document: {"expressions": [{"output": "...", "expression": "...",
+ * "min": 1, "max": 1.5}]}. Unknown keys are errors. */
+ENL_API enl_result enl_expressions_create_from_json(enl_context* context, const char* json,
+                                                    enl_expressions* out_expressions,
+                                                    enl_expression_error* out_error);
+
+/** The same from a JSON file. @return ... ENL_ERROR_IO when it cannot be read. */
+ENL_API enl_result enl_expressions_create_from_file(enl_context* context, const char* path,
+                                                    enl_expressions* out_expressions,
+                                                    enl_expression_error* out_error);
+
+/** Destroys a set; characters using it stop, and the channels it wrote go back to rest. */
+ENL_API enl_result enl_expressions_destroy(enl_context* context, enl_expressions expressions);
+
+/** Gives a character a set (the zero handle removes it). Expressions run every frame
+ * after the controllers. Several characters may share one set. */
+ENL_API enl_result enl_character_set_expressions(enl_context* context, enl_character character,
+                                                 enl_expressions expressions);
 
 /* ---- Recording and baking --------------------------------------------------------- */
 

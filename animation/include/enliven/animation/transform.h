@@ -26,4 +26,13 @@ inline Transform ApplyOffset(const Transform& rest, const Transform& offset) {
   return local;
 }
 
+/// The inverse of ApplyOffset: the offset that turns `rest` into `local`.
+inline Transform OffsetFromRest(const Transform& rest, const Transform& local) {
+  Transform offset;
+  offset.translation = local.translation - rest.translation;
+  offset.rotation = glm::normalize(glm::inverse(rest.rotation) * local.rotation);
+  offset.scale = local.scale / rest.scale;
+  return offset;
+}
+
 }  // namespace enliven::animation

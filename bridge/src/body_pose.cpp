@@ -1,0 +1,125 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+#include "body_pose.h"
+
+#include <cmath>
+
+#include <glm/gtc/quaternion.hpp>
+
+namespace enliven::bridge {
+namespace {
+
+using animation::BoneRole;
+
+// Rotation for small Euler offsets (radians; X pitch, Y yaw, Z roll). Noise and breathing
+// stay under a few degrees, where the first-order quaternion is exact to 1e-5 after
+// normalising, and it costs no trigonometry per bone per frame.
+glm::quat SmallRotation(float x, float y, float z) {
+  return glm::normalize(glm::quat(1.0f, 0.5f * x, 0.5f * y, 0.5f * z));
+}
+
+// sin and cos of a half curl angle, |x| <= 1 rad (curls stay under 115 degrees). Taylor
+// series to x^7 / x^8: error under 1e-6, where std::sin/std::cos cost most of this pass
+// (18 finger joints per character per frame).
+void HalfAngleSinCos(float x, float* s, float* c) {
+  const float x2 = x * x;
+  *s = x * (1.0f - x2 * (1.0f / 6.0f - x2 * (1.0f / 120.0f - x2 * (1.0f / 5040.0f))));
+  *c = 1.0f - x2 * (0.5f - x2 * (1.0f / 24.0f - x2 * (1.0f / 720.0f - x2 * (1.0f / 40320.0f))));
+}
+
+struct FingerRole {
+  BoneRole role;
+  uint8_t hand, finger, joint;
+};
+
+// Grip's fingers are thumb, index, middle, ring, little; its joint levels run from the
+// hand outwards. The canonical roles have the first three fingers.
+constexpr FingerRole kFingerRoles[] = {
+    {BoneRole::kLeftThumbMetacarpal, 0, 0, 0},   {BoneRole::kLeftThumbProximal, 0, 0, 1},
+    {BoneRole::kLeftThumbDistal, 0, 0, 2},       {BoneRole::kLeftIndexProximal, 0, 1, 0},
+    {BoneRole::kLeftIndexIntermediate, 0, 1, 1}, {BoneRole::kLeftIndexDistal, 0, 1, 2},
+    {BoneRole::kLeftMiddleProximal, 0, 2, 0},    {BoneRole::kLeftMiddleIntermediate, 0, 2, 1},
+    {BoneRole::kLeftMiddleDistal, 0, 2, 2},      {BoneRole::kRightThumbMetacarpal, 1, 0, 0},
+    {BoneRole::kRightThumbProximal, 1, 0, 1},    {BoneRole::kRightThumbDistal, 1, 0, 2},
+    {BoneRole::kRightIndexProximal, 1, 1, 0},    {BoneRole::kRightIndexIntermediate, 1, 1, 1},
+    {BoneRole::kRightIndexDistal, 1, 1, 2},      {BoneRole::kRightMiddleProximal, 1, 2, 0},
+    {BoneRole::kRightMiddleIntermediate, 1, 2, 1}, {BoneRole::kRightMiddleDistal, 1, 2, 2},
+};
+
+glm::vec3 Position(const glm::mat4& m) { return glm::vec3(m[3]); }
+
+}  // namespace
+
+BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBinding& binding,
+                            const std::vector<int32_t>& driven_bones) {
+  BodyBinding body;
+  const auto scratch = static_cast<int16_t>(driven_bones.size());
+  body.slot.fill(scratch);
+  for (int r = 0; r < animation::kBoneRoleCount; ++r) {
+    for (size_t k = 0; k < driven_bones.size(); ++k)
+      if (binding.bone[r] >= 0 && driven_bones[k] == binding.bone[r])
+        body.slot[r] = static_cast<int16_t>(k);
+  }
+  // Flexion axis per hand, in model space: perpendicular to the fingers and to the palm
+  // normal, which for a hand at rest points towards the body (the hips). Curling by a
+  // positive angle about it brings the fingertips towards the palm.
+  const std::vector<glm::mat4> model = rig.RestModelMatrices();
+  auto at = [&](BoneRole role) -> const glm::mat4* {
+    const int32_t b = binding.bone[static_cast<int>(role)];
+    return b >= 0 ? &model[b] : nullptr;
+  };
+  const BoneRole hands[2] = {BoneRole::kLeftHand, BoneRole::kRightHand};
+  const BoneRole middles[2] = {BoneRole::kLeftMiddleProximal, BoneRole::kRightMiddleProximal};
+  glm::vec3 axis_model[2] = {glm::vec3(0, 0, -1), glm::vec3(0, 0, 1)};
+  const glm::mat4* hips = at(BoneRole::kHips);
+  for (int h = 0; h < 2; ++h) {
+    const glm::mat4* hand = at(hands[h]);
+    const glm::mat4* middle = at(middles[h]);
+    if (!hand || !middle || !hips) continue;
+    const glm::vec3 along = Position(*middle) - Position(*hand);
+    const glm::vec3 to_body = Position(*hips) - Position(*hand);
+    const glm::vec3 axis = glm::cross(along, to_body);
+    if (glm::length(axis) > 1e-6f) axis_model[h] = glm::normalize(axis);
+  }
+  for (const FingerRole& f : kFingerRoles) {
+    const int32_t b = binding.bone[static_cast<int>(f.role)];
+    if (b < 0 || body.slot[static_cast<int>(f.role)] == scratch) continue;
+    // The local frame of a bone is its model rest rotation.
+    const glm::quat rest = glm::quat_cast(glm::mat3(model[b]));
+    const glm::vec3 local = glm::normalize(glm::inverse(rest) * axis_model[f.hand]);
+    body.fingers.push_back({body.slot[static_cast<int>(f.role)], f.hand, f.finger, f.joint, local});
+  }
+  return body;
+}
+
+void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& breathing,
+                     const animation::GripOutput& grip, const animation::IdleNoiseOutput& noise,
+                     animation::Transform* offsets) {
+  auto slot = [&](BoneRole r) -> animation::Transform& {
+    return offsets[body.slot[static_cast<int>(r)]];
+  };
+  slot(BoneRole::kBreastbone).scale =
+      glm::vec3(breathing.breastbone_scale[0], breathing.breastbone_scale[1],
+                breathing.breastbone_scale[2]);
+  slot(BoneRole::kChest).rotation = SmallRotation(noise.chest_rad[0] + breathing.chest_pitch_rad,
+                                                  noise.chest_rad[1], noise.chest_rad[2]);
+  animation::Transform& ls = slot(BoneRole::kLeftShoulder);
+  ls.translation.y = breathing.shoulder_lift_m;
+  ls.rotation = SmallRotation(noise.left_shoulder_rad[0], noise.left_shoulder_rad[1],
+                              noise.left_shoulder_rad[2]);
+  animation::Transform& rs = slot(BoneRole::kRightShoulder);
+  rs.translation.y = breathing.shoulder_lift_m;
+  rs.rotation = SmallRotation(noise.right_shoulder_rad[0], noise.right_shoulder_rad[1],
+                              noise.right_shoulder_rad[2]);
+  slot(BoneRole::kNeck).rotation =
+      SmallRotation(noise.neck_rad[0], noise.neck_rad[1], noise.neck_rad[2]);
+  slot(BoneRole::kHead).rotation =
+      SmallRotation(noise.head_rad[0], noise.head_rad[1], noise.head_rad[2]);
+  for (const BodyBinding::FingerJoint& f : body.fingers) {
+    float s, c;
+    HalfAngleSinCos(0.5f * grip.curl_rad[f.hand][f.finger][f.joint], &s, &c);
+    offsets[f.slot].rotation = glm::quat(c, f.axis.x * s, f.axis.y * s, f.axis.z * s);
+  }
+}
+
+}  // namespace enliven::bridge

@@ -1,0 +1,185 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+// Channel expressions through the C API, measured from the pose: the classic biceps
+// example driven by a forearm the engine poses itself, errors with positions, cycles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "support/character_fixture.h"
+
+namespace enliven::test {
+namespace {
+
+constexpr float kPi = 3.14159265f;
+
+enl_expressions BicepsExpressions(enl_context* ctx) {
+  enl_expression_desc d{};
+  d.output = "leftBiceps.scale";
+  d.expression = "leftLowerArm.rotX / 240 + 1";
+  d.min = 1.0f;
+  d.max = 1.5f;
+  d.has_limits = 1;
+  enl_expressions set{};
+  EXPECT_EQ(enl_expressions_create(ctx, &d, 1, &set, nullptr), ENL_OK) << enl_last_error();
+  return set;
+}
+
+// Feeds the engine's forearm pose: a bend of `deg` about X, as a full local transform.
+void BendForearm(CharacterFixture& f, enl_character c, float deg) {
+  const int fa = f.BoneIndex(c, "leftLowerArm");
+  enl_bone_pose p = f.Bones(c, ENL_BONE_SPACE_LOCAL)[fa];
+  const float half = 0.5f * deg * kPi / 180.0f;
+  p.rotation[0] = std::sin(half);
+  p.rotation[1] = 0;
+  p.rotation[2] = 0;
+  p.rotation[3] = std::cos(half);
+  ASSERT_EQ(enl_character_set_input_bones(f.context(), c, ENL_BONE_SPACE_LOCAL, &p, 1), ENL_OK)
+      << enl_last_error();
+}
+
+float BicepsScale(CharacterFixture& f, enl_character c) {
+  return f.Bones(c)[f.BoneIndex(c, "leftBiceps")].scale[0];
+}
+
+TEST(Expressions, BicepsBulgesAsTheEngineBendsTheForearm) {
+  CharacterFixture f;
+  const enl_character c = f.Create(1);
+  ASSERT_EQ(enl_character_set_expressions(f.context(), c, BicepsExpressions(f.context())), ENL_OK);
+  const std::pair<float, float> cases[] = {{0, 1.0f}, {60, 1.25f}, {120, 1.5f}, {150, 1.5f},
+                                           {-40, 1.0f}};
+  for (auto [deg, scale] : cases) {
+    BendForearm(f, c, deg);
+    ASSERT_EQ(enl_character_update(f.context(), c, 1.0f / 60.0f), ENL_OK);
+    EXPECT_NEAR(BicepsScale(f, c), scale, 1e-4f) << deg << " degrees";
+  }
+  // All three axes follow a uniform "scale" channel.
+  const enl_bone_pose b = f.Bones(c)[f.BoneIndex(c, "leftBiceps")];
+  EXPECT_FLOAT_EQ(b.scale[1], b.scale[0]);
+  EXPECT_FLOAT_EQ(b.scale[2], b.scale[0]);
+}
+
+TEST(Expressions, RemovingTheSetPutsTheBicepsBackToRest) {
+  CharacterFixture f;
+  const enl_character c = f.Create(1);
+  const enl_expressions set = BicepsExpressions(f.context());
+  ASSERT_EQ(enl_character_set_expressions(f.context(), c, set), ENL_OK);
+  BendForearm(f, c, 120);
+  enl_character_update(f.context(), c, 0.016f);
+  ASSERT_NEAR(BicepsScale(f, c), 1.5f, 1e-4f);
+  ASSERT_EQ(enl_expressions_destroy(f.context(), set), ENL_OK);
+  enl_character_update(f.context(), c, 0.016f);
+  EXPECT_FLOAT_EQ(BicepsScale(f, c), 1.0f);
+  EXPECT_EQ(enl_character_set_expressions(f.context(), c, set), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_EQ(enl_expressions_destroy(f.context(), set), ENL_ERROR_INVALID_HANDLE);
+}
+
+TEST(Expressions, ReadEnlivensOwnPoseWhenTheEngineFeedsNothing) {
+  CharacterFixture f;
+  const enl_character c = f.Create(5);
+  enl_expression_desc d{};
+  d.output = "jawOpen";
+  d.expression = "clamp(breath.lung, 0, 1) * 0.5";
+  enl_expressions set{};
+  ASSERT_EQ(enl_expressions_create(f.context(), &d, 1, &set, nullptr), ENL_OK) << enl_last_error();
+  ASSERT_EQ(enl_character_set_expressions(f.context(), c, set), ENL_OK);
+  const int jaw = f.MorphIndex(c, "jawOpen");
+  float hi = 0;
+  for (int i = 0; i < 600; ++i) {
+    enl_character_update(f.context(), c, 1.0f / 60.0f);
+    enl_breathing_state s{};
+    enl_character_get_breathing(f.context(), c, &s);
+    EXPECT_NEAR(f.Weights(c)[jaw], 0.5f * s.lung, 1e-5f);
+    hi = std::max(hi, f.Weights(c)[jaw]);
+  }
+  EXPECT_GT(hi, 0.3f);
+}
+
+TEST(Expressions, JsonFileAndChains) {
+  const std::string path = std::string(ENLIVEN_TEST_OUTPUT_DIR) + "/biceps.json";
+  if (std::FILE* fp = std::fopen(path.c_str(), "wb")) {
+    std::fputs(R"({"expressions": [
+      {"output": "rightBiceps.scale", "expression": "leftBiceps.scale"},
+      {"output": "leftBiceps.scale", "expression": "leftLowerArm.rotX / 240 + 1",
+       "min": 1, "max": 1.5}]})",
+               fp);
+    std::fclose(fp);
+  }
+  CharacterFixture f;
+  const enl_character c = f.Create(2);
+  enl_expressions set{};
+  ASSERT_EQ(enl_expressions_create_from_file(f.context(), path.c_str(), &set, nullptr), ENL_OK)
+      << enl_last_error();
+  ASSERT_EQ(enl_character_set_expressions(f.context(), c, set), ENL_OK);
+  BendForearm(f, c, 90);
+  enl_character_update(f.context(), c, 0.016f);
+  const float right = f.Bones(c)[f.BoneIndex(c, "rightBiceps")].scale[0];
+  EXPECT_NEAR(right, 1.375f, 1e-4f);  // evaluated after the expression it reads
+}
+
+TEST(Expressions, ErrorsNameTheExpressionAndPosition) {
+  CharacterFixture f;
+  enl_expression_desc d[2] = {};
+  d[0].output = "leftBiceps.scale";
+  d[0].expression = "leftLowerArm.rotX / ";
+  enl_expressions set{};
+  enl_expression_error e{};
+  EXPECT_EQ(enl_expressions_create(f.context(), d, 1, &set, &e), ENL_ERROR_INVALID_DATA);
+  EXPECT_EQ(e.index, 0);
+  EXPECT_GE(e.position, 18);
+  EXPECT_NE(std::string(enl_last_error()).find("leftLowerArm.rotX /"), std::string::npos);
+
+  d[0].expression = "leftForeArm.rotX / 240";  // misspelt
+  EXPECT_EQ(enl_expressions_create(f.context(), d, 1, &set, &e), ENL_ERROR_INVALID_DATA);
+  EXPECT_EQ(e.position, 0);
+  EXPECT_NE(std::string(enl_last_error()).find("leftForeArm.rotX"), std::string::npos);
+
+  d[0].output = "time";  // read-only
+  d[0].expression = "1";
+  EXPECT_EQ(enl_expressions_create(f.context(), d, 1, &set, &e), ENL_ERROR_INVALID_DATA);
+
+  // A cycle: nothing is applied.
+  d[0].output = "leftBiceps.scale";
+  d[0].expression = "rightBiceps.scale";
+  d[1].output = "rightBiceps.scale";
+  d[1].expression = "leftBiceps.scale + 1";
+  EXPECT_EQ(enl_expressions_create(f.context(), d, 2, &set, &e), ENL_ERROR_INVALID_DATA);
+  EXPECT_EQ(e.index, -1);
+  EXPECT_NE(std::string(enl_last_error()).find("cycle"), std::string::npos);
+
+  EXPECT_EQ(enl_expressions_create_from_json(f.context(), "{\"expressions\": [}", &set, &e),
+            ENL_ERROR_INVALID_DATA);
+  EXPECT_EQ(enl_expressions_create_from_json(
+                f.context(), R"({"expressions": [{"output": "jawOpen", "expresion": "1"}]})", &set,
+                &e),
+            ENL_ERROR_INVALID_DATA);
+  EXPECT_NE(std::string(enl_last_error()).find("expresion"), std::string::npos);
+}
+
+TEST(Expressions, ApiRejectsBadInput) {
+  CharacterFixture f;
+  const enl_character c = f.Create(1);
+  enl_expressions set{};
+  enl_expression_desc d{};
+  EXPECT_EQ(enl_expressions_create(nullptr, &d, 1, &set, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(enl_expressions_create(f.context(), nullptr, 1, &set, nullptr),
+            ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(enl_expressions_create(f.context(), &d, 1, nullptr, nullptr),
+            ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(enl_expressions_create(f.context(), &d, 1, &set, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(enl_expressions_create_from_json(f.context(), nullptr, &set, nullptr),
+            ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(enl_expressions_create_from_file(f.context(), "/nonexistent.json", &set, nullptr),
+            ENL_ERROR_IO);
+  EXPECT_EQ(enl_expressions_destroy(f.context(), enl_expressions{0}), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_EQ(enl_character_set_expressions(f.context(), c, enl_expressions{77}),
+            ENL_ERROR_INVALID_HANDLE);
+  EXPECT_EQ(enl_character_set_expressions(f.context(), c, enl_expressions{0}), ENL_OK);  // clears
+  EXPECT_EQ(enl_character_set_expressions(f.context(), enl_character{0}, enl_expressions{0}),
+            ENL_ERROR_INVALID_HANDLE);
+}
+
+}  // namespace
+}  // namespace enliven::test
