@@ -1,10 +1,13 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
-// The built-in character, alive: it blinks on its own, winks twice, and is baked into an
-// animated .glb (open it in any glTF viewer) and a CSV of every channel over time. Uses
-// only the public C API, as a game would.
+// The built-in character, alive: it blinks on its own and winks twice, breathes, fidgets
+// its fingers (a fist from 20 s to 35 s), idles, and its left biceps bulges through a
+// channel expression as the demo bends the forearm the way an engine's IK would. Baked
+// into an animated .glb (open it in any glTF viewer) and a CSV of every channel over time.
+// Uses only the public C API, as a game would.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -36,7 +39,7 @@ int Fail(const char* what) {
 
 int main(int argc, char** argv) {
   Options opt;
-  CLI::App app{"Enliven demo: the built-in character blinking, baked to .glb and .csv"};
+  CLI::App app{"Enliven demo: the built-in character alive, baked to .glb and .csv"};
   app.add_option("--seconds", opt.seconds, "Simulated seconds")->check(CLI::Range(1.0, 3600.0));
   app.add_option("--fps", opt.fps, "Frames per second of the bake and the CSV")
       ->check(CLI::Range(1, 240));
@@ -61,6 +64,32 @@ int main(int argc, char** argv) {
   desc.rig = rig;
   desc.seed = opt.seed;
   if (enl_character_create(ctx, &desc, &npc) != ENL_OK) return Fail("character");
+  // The classic driver: the biceps bulges as the elbow bends, within its limits.
+  enl_expression_desc biceps{};
+  biceps.output = "leftBiceps.scale";
+  biceps.expression = "leftLowerArm.rotX / 240 + 1";
+  biceps.min = 1.0f;
+  biceps.max = 1.5f;
+  biceps.has_limits = 1;
+  enl_expressions expressions{};
+  if (enl_expressions_create(ctx, &biceps, 1, &expressions, nullptr) != ENL_OK)
+    return Fail("expressions");
+  if (enl_character_set_expressions(ctx, npc, expressions) != ENL_OK) return Fail("expressions");
+  uint32_t bone_count = 0;
+  enl_character_get_bone_count(ctx, npc, &bone_count);
+  std::vector<enl_bone_pose> bones(bone_count);
+  int forearm = -1, biceps_bone = -1, breastbone = -1;
+  for (uint32_t b = 0; b < bone_count; ++b) {
+    const char* s = nullptr;
+    enl_character_get_bone_name(ctx, npc, b, &s);
+    if (std::string(s) == "leftLowerArm") forearm = static_cast<int>(b);
+    if (std::string(s) == "leftBiceps") biceps_bone = static_cast<int>(b);
+    if (std::string(s) == "breastbone") breastbone = static_cast<int>(b);
+  }
+  if (forearm < 0 || biceps_bone < 0 || breastbone < 0) return Fail("built-in bones");
+  enl_character_get_bone_poses(ctx, npc, ENL_BONE_SPACE_LOCAL, bones.data(), bone_count);
+  enl_bone_pose elbow = bones[forearm];
+
   enl_recorder* rec = nullptr;
   if (enl_recorder_create(ctx, npc, &rec) != ENL_OK) return Fail("recorder");
 
@@ -84,7 +113,9 @@ int main(int argc, char** argv) {
   metrics::EyeTrace trace;
   std::vector<float> w(morph_count), frames;
   std::vector<double> frame_times;
-  bool winked_left = false, winked_right = false;
+  bool winked_left = false, winked_right = false, fist = false, relaxed = false;
+  int breaths = 0;
+  float last_phase = 0.0f, biceps_lo = 9.0f, biceps_hi = 0.0f;
   frames.insert(frames.end(), w.begin(), w.end());  // t = 0: at rest
   frame_times.push_back(0.0);
   enl_recorder_capture(rec);
@@ -99,7 +130,28 @@ int main(int argc, char** argv) {
       enl_character_request_wink(ctx, npc, ENL_EYE_RIGHT, 0.4f);
       winked_right = true;
     }
+    if (!fist && t >= 20.0) {
+      enl_character_set_grip(ctx, npc, ENL_HAND_RIGHT, 0.9f);
+      fist = true;
+    }
+    if (!relaxed && t >= 35.0) {
+      enl_character_set_grip(ctx, npc, ENL_HAND_RIGHT, 0.15f);
+      relaxed = true;
+    }
+    // The "engine" bends the left elbow 0..120 degrees every 6 s.
+    const double bend = (60.0 - 60.0 * std::cos(t * 2.0 * 3.141592653589793 / 6.0)) *
+                        3.141592653589793 / 180.0;
+    elbow.rotation[0] = static_cast<float>(std::sin(0.5 * bend));
+    elbow.rotation[3] = static_cast<float>(std::cos(0.5 * bend));
+    enl_character_set_input_bones(ctx, npc, ENL_BONE_SPACE_LOCAL, &elbow, 1);
     if (enl_context_update(ctx, dt) != ENL_OK) return Fail("update");
+    enl_breathing_state breath{};
+    enl_character_get_breathing(ctx, npc, &breath);
+    breaths += breath.phase < last_phase;
+    last_phase = breath.phase;
+    enl_character_get_bone_poses(ctx, npc, ENL_BONE_SPACE_LOCAL, bones.data(), bone_count);
+    biceps_lo = std::min(biceps_lo, bones[biceps_bone].scale[0]);
+    biceps_hi = std::max(biceps_hi, bones[biceps_bone].scale[0]);
     enl_character_get_time(ctx, npc, &t);
     enl_character_get_morph_weights(ctx, npc, w.data(), morph_count);
     trace.time.push_back(t);
@@ -163,12 +215,17 @@ int main(int argc, char** argv) {
   std::printf("partial blinks:      %.0f %%\n",
               blinks_l.empty() ? 0.0 : 100.0 * static_cast<double>(partial) / static_cast<double>(blinks_l.size()));
   std::printf("eye offset:          mean %.1f ms\n", off.mean * 1000.0);
+  const double breaths_per_min = breaths / (opt.seconds / 60.0);
+  std::printf("breaths per minute:  %.1f (drive 13.2)\n", breaths_per_min);
+  std::printf("left biceps scale:   %.2f .. %.2f as the elbow bends 0..120 deg\n", biceps_lo,
+              biceps_hi);
 
   enl_recorder_destroy(rec);
   enl_context_destroy(ctx);
   // A summary out of the human range means something regressed (ctest runs this).
   const bool sane = per_min > 8.0 && per_min < 24.0 && c_s.mean > 0.05 && c_s.mean < 0.11 &&
-                    r_s.mean > c_s.mean;
+                    r_s.mean > c_s.mean && breaths_per_min > 10.0 && breaths_per_min < 17.0 &&
+                    biceps_lo < 1.01f && biceps_hi > 1.49f;
   if (!sane) std::fprintf(stderr, "enliven_demo: summary out of the expected range\n");
   return sane ? 0 : 1;
 }

@@ -1,6 +1,8 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
-// Per-character cost of the per-frame layer, single thread, on the built-in character.
+// Per-character cost of the per-frame layer (AI state -> drives -> blink, breathing, grip,
+// idle noise -> pose, and channel expressions where set), single thread, on the built-in
+// character.
 // The "per_character" counter (seconds, SI-prefixed) is the figure the docs quote.
 #include <benchmark/benchmark.h>
 
@@ -52,6 +54,27 @@ void BM_ContextUpdate(benchmark::State& state) {
   SetTimePerCharacter(state, n);
 }
 BENCHMARK(BM_ContextUpdate)->Arg(1)->Arg(100)->Arg(10000);
+
+// The same with a handful of channel expressions on every character (and an engine-fed
+// forearm for the biceps drivers to read).
+void BM_ContextUpdateWithExpressions(benchmark::State& state) {
+  const auto n = static_cast<uint32_t>(state.range(0));
+  Crowd crowd(n);
+  enl_expression_desc d[4] = {};
+  d[0] = {"leftBiceps.scale", "leftLowerArm.rotX / 240 + 1", 1.0f, 1.5f, 1};
+  d[1] = {"rightBiceps.scale", "rightLowerArm.rotX / 240 + 1", 1.0f, 1.5f, 1};
+  d[2] = {"jawOpen", "0.05 * breath.lung", 0.0f, 1.0f, 1};
+  d[3] = {"browDownLeft", "smoothstep(0.5, 1, grip.left) * 0.3", 0.0f, 1.0f, 1};
+  enl_expressions set{};
+  enl_expressions_create(crowd.ctx, d, 4, &set, nullptr);
+  for (enl_character c : crowd.chars) enl_character_set_expressions(crowd.ctx, c, set);
+  for (auto _ : state) {
+    enl_context_update(crowd.ctx, 1.0f / 60.0f);
+    benchmark::ClobberMemory();
+  }
+  SetTimePerCharacter(state, n);
+}
+BENCHMARK(BM_ContextUpdateWithExpressions)->Arg(1)->Arg(100)->Arg(10000);
 
 // One call per character through its handle (the convenient, slower path).
 void BM_CharacterUpdateEach(benchmark::State& state) {
