@@ -21,6 +21,20 @@ float InverseCloseShape(float w) {
   return 0.5f - std::sin(std::asin(1.0f - 2.0f * Clamp01(w)) / 3.0f);
 }
 
+// BlinkCurve, inlined into the job (4 calls per character per frame). Past the end of the
+// reopening, `since_hold >= reopen_s` makes the quotient below >= 1 exactly (division
+// rounds monotonically), so the curve is exactly 0 there: the early return, taken by most
+// eyes on most frames, gives the same bits and skips both divisions.
+inline float Curve(float t, float close_s, float hold_s, float reopen_s) {
+  const float since_hold = t - close_s - hold_s;
+  if (since_hold >= reopen_s) return 0.0f;
+  const float c = Clamp01(t / close_s);
+  const float o = Clamp01(since_hold / reopen_s);
+  // (1 - o)^2: the reopening starts fast and decelerates into rest.
+  const float r = 1.0f - o;
+  return CloseShape(c) * r * r;
+}
+
 void DrawBlink(BlinkState& s, const BlinkParams& p, float reopen_scale, bool full) {
   s.close_s = s.rng.Uniform(p.close_min_s, p.close_max_s);
   s.hold_s = s.rng.Uniform(p.hold_min_s, p.hold_max_s);
@@ -42,11 +56,7 @@ double BlinkDuration(const BlinkState& s) {
 }  // namespace
 
 float BlinkCurve(float t, float close_s, float hold_s, float reopen_s) {
-  const float c = Clamp01(t / close_s);
-  const float o = Clamp01((t - close_s - hold_s) / reopen_s);
-  // (1 - o)^2: the reopening starts fast and decelerates into rest.
-  const float r = 1.0f - o;
-  return CloseShape(c) * r * r;
+  return Curve(t, close_s, hold_s, reopen_s);
 }
 
 BlinkState MakeBlinkState(uint64_t seed, const BlinkParams& params) {
@@ -116,9 +126,9 @@ bool BlinkJob::Run() const {
     float w[2];
     for (int e = 0; e < 2; ++e) {
       const auto tb = static_cast<float>(s.t - s.offset_s[e]);
-      const float blink = s.amplitude * BlinkCurve(tb, s.close_s, s.hold_s, s.reopen_s);
-      const float wink = BlinkCurve(static_cast<float>(s.wink_t[e]), wink_close_s,
-                                    s.wink_hold_s[e], wink_reopen_s);
+      const float blink = s.amplitude * Curve(tb, s.close_s, s.hold_s, s.reopen_s);
+      const float wink =
+          Curve(static_cast<float>(s.wink_t[e]), wink_close_s, s.wink_hold_s[e], wink_reopen_s);
       w[e] = Clamp01(std::max(blink, wink));
     }
     out_left[i] = w[0];

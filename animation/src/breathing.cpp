@@ -25,6 +25,31 @@ float ClampFinite(float x, float lo, float hi, float fallback) {
   return std::isfinite(x) ? std::clamp(x, lo, hi) : std::clamp(fallback, lo, hi);
 }
 
+// sin^2(pi x / 2), x in [0, 1]: the half-cosine 0.5 - 0.5 cos(pi x) of each half breath.
+// Past x = 1/2 it is 1 - sin^2(pi (1 - x) / 2), so sin is only needed up to pi / 4, where
+// its Taylor series to a^9 is within 2e-9 (below float rounding), and both ends are exact
+// (0 at x = 0, 1 at x = 1). cosf was most of this job.
+float HalfCosineRise(float x) {
+  const float y = std::min(x, 1.0f - x);
+  const float a = (0.5f * kPi) * y;
+  const float a2 = a * a;
+  const float s =
+      a * (1.0f - a2 * (1.0f / 6.0f -
+                        a2 * (1.0f / 120.0f - a2 * (1.0f / 5040.0f - a2 * (1.0f / 362880.0f)))));
+  const float s2 = s * s;
+  return x > 0.5f ? 1.0f - s2 : s2;
+}
+
+// BreathingWaveform with the reciprocals of the inspiratory and expiratory fractions
+// given. The fall mirrors the rise: 0.5 + 0.5 cos(pi (u - ti) / te) is the rise at
+// (1 - u) / te. Below ti the rise's argument is < 1 and the fall's > 1, and above ti the
+// other way round, so the smaller one picks the half without a branch (one that the
+// phases of a crowd would make unpredictable).
+float Waveform(float phase, float inv_ti, float inv_te) {
+  const float u = std::clamp(phase, 0.0f, 1.0f);
+  return HalfCosineRise(std::min(u * inv_ti, (1.0f - u) * inv_te));
+}
+
 // Draws the breath that starts now, at `rate_per_min`.
 void DrawBreath(BreathingState& s, const BreathingParams& p, float rate_per_min) {
   // Sighs are a per-breath hazard: probability = sighs per hour / breaths per hour, so the
@@ -57,9 +82,7 @@ void DrawBreath(BreathingState& s, const BreathingParams& p, float rate_per_min)
 
 float BreathingWaveform(float phase, float inspiratory_fraction) {
   const float ti = std::clamp(inspiratory_fraction, 0.2f, 0.8f);
-  const float u = std::clamp(phase, 0.0f, 1.0f);
-  if (u < ti) return 0.5f - 0.5f * std::cos(kPi * u / ti);
-  return 0.5f + 0.5f * std::cos(kPi * (u - ti) / (1.0f - ti));
+  return Waveform(phase, 1.0f / ti, 1.0f / (1.0f - ti));
 }
 
 BreathingState MakeBreathingState(uint64_t seed, const BreathingParams& params) {
@@ -96,6 +119,9 @@ bool BreathingJob::Run() const {
   const float step = std::min(dt, kBreathingMaxStep);
   const float depth_alpha =
       p.depth_response_s > 0.0f ? 1.0f - std::exp(-step / p.depth_response_s) : 1.0f;
+  const float ti = std::clamp(p.inspiratory_fraction, 0.2f, 0.8f);
+  const float inv_ti = 1.0f / ti;
+  const float inv_te = 1.0f / (1.0f - ti);
   for (size_t i = 0; i < states.size(); ++i) {
     BreathingState& s = states[i];
     const BreathingDrives& d = drives[i];
@@ -119,7 +145,7 @@ bool BreathingJob::Run() const {
 
     // Rounding to float may not reach 1 (0.99999994f is the largest float below 1).
     const float phase = std::min(static_cast<float>(s.phase), 0.99999994f);
-    const float lung = BreathingWaveform(phase, p.inspiratory_fraction);
+    const float lung = Waveform(phase, inv_ti, inv_te);
     const float a = s.depth * s.depth_scale * lung;
     BreathingOutput& o = outputs[i];
     for (int k = 0; k < 3; ++k) o.breastbone_scale[k] = 1.0f + p.breastbone_scale_gain[k] * a;

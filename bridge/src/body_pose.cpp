@@ -3,8 +3,11 @@
 #include "body_pose.h"
 
 #include <cmath>
+#include <cstring>
 
 #include <glm/gtc/quaternion.hpp>
+
+#include "enliven/animation/noise.h"
 
 namespace enliven::bridge {
 namespace {
@@ -13,15 +16,22 @@ using animation::BoneRole;
 
 // Rotation for small Euler offsets (radians; X pitch, Y yaw, Z roll). Noise and breathing
 // stay under a few degrees, where the first-order quaternion is exact to 1e-5 after
-// normalising, and it costs no trigonometry per bone per frame.
+// normalising, and it costs no trigonometry per bone per frame. The normalisation is the
+// series 1 / sqrt(1 + e) = 1 - e/2 + 3e^2/8 - 5e^3/16 in e = |v|^2 of the half angles:
+// its first dropped term, 35e^4/128, stays under 1e-8 for rotations under 13 degrees (the
+// head's noise at 5x its default amplitude reaches ~11), so this is normalize() to float
+// rounding, without the square root and the division.
 glm::quat SmallRotation(float x, float y, float z) {
-  return glm::normalize(glm::quat(1.0f, 0.5f * x, 0.5f * y, 0.5f * z));
+  const float hx = 0.5f * x, hy = 0.5f * y, hz = 0.5f * z;
+  const float e = hx * hx + hy * hy + hz * hz;
+  const float inv = 1.0f - e * (0.5f - e * (0.375f - e * 0.3125f));
+  return glm::quat(inv, hx * inv, hy * inv, hz * inv);
 }
 
 // sin and cos of a half curl angle, |x| <= 1 rad (curls stay under 115 degrees). Taylor
 // series to x^7 / x^8: error under 1e-6, where std::sin/std::cos cost most of this pass
 // (18 finger joints per character per frame).
-void HalfAngleSinCos(float x, float* s, float* c) {
+inline void HalfAngleSinCos(float x, float* s, float* c) {
   const float x2 = x * x;
   *s = x * (1.0f - x2 * (1.0f / 6.0f - x2 * (1.0f / 120.0f - x2 * (1.0f / 5040.0f))));
   *c = 1.0f - x2 * (0.5f - x2 * (1.0f / 24.0f - x2 * (1.0f / 720.0f - x2 * (1.0f / 40320.0f))));
@@ -115,10 +125,25 @@ void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& 
       SmallRotation(noise.neck_rad[0], noise.neck_rad[1], noise.neck_rad[2]);
   slot(BoneRole::kHead).rotation =
       SmallRotation(noise.head_rad[0], noise.head_rad[1], noise.head_rad[2]);
+  // sin/cos of every half curl as one vector loop over the whole grip output (the
+  // polynomial is most of this pass), then the bound joints' writes. The ring and little
+  // fingers' lanes are computed and dropped: cheaper than gathering the bound curls first,
+  // as the vector loads then wait on the gather's scalar stores, which queue behind the
+  // previous character's offset stores (measured: the pass took half as long again).
+  // (The loop pragma is noise.h's, for the same reason as there.)
+  constexpr int kCurls =
+      animation::kGripHandCount * animation::kGripFingerCount * animation::kGripJointCount;
+  static_assert(sizeof(grip.curl_rad) == kCurls * sizeof(float));
+  float curl[kCurls];
+  std::memcpy(curl, grip.curl_rad, sizeof(curl));
+  float sin_half[kCurls], cos_half[kCurls];
+  ENLIVEN_NOISE_VECTOR_LOOP
+  for (int k = 0; k < kCurls; ++k) HalfAngleSinCos(0.5f * curl[k], &sin_half[k], &cos_half[k]);
   for (const BodyBinding::FingerJoint& f : body.fingers) {
-    float s, c;
-    HalfAngleSinCos(0.5f * grip.curl_rad[f.hand][f.finger][f.joint], &s, &c);
-    offsets[f.slot].rotation = glm::quat(c, f.axis.x * s, f.axis.y * s, f.axis.z * s);
+    const int k =
+        (f.hand * animation::kGripFingerCount + f.finger) * animation::kGripJointCount + f.joint;
+    const float s = sin_half[k];
+    offsets[f.slot].rotation = glm::quat(cos_half[k], f.axis.x * s, f.axis.y * s, f.axis.z * s);
   }
 }
 
