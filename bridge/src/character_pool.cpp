@@ -260,6 +260,10 @@ float ReadChannel(const PoseBuffers& pose, const animation::BreathingOutput& bre
     const int32_t role = id / kBoneComponentCount;
     const auto component = static_cast<BoneComponent>(id % kBoneComponentCount);
     const int16_t slot = rig.body.slot[static_cast<size_t>(role)];
+    // A role the rig lacks reads as rest: its scratch slot holds whatever was last
+    // written to any unbound role.
+    static const animation::Transform kRest{};
+    if (slot == static_cast<int16_t>(pose.bone_count())) return ReadBoneComponent(kRest, component);
     const animation::Transform& t = pose.has_input[slot] ? pose.inputs[slot] : pose.offsets[slot];
     return ReadBoneComponent(t, component);
   }
