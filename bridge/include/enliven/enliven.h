@@ -88,8 +88,11 @@ ENL_API const char* enl_last_error(void);
 
 /* ---- Allocation and logging hooks ------------------------------------------------- */
 
-/** Memory hooks. Enliven allocates only in create/destroy/load/record calls, never in
- * updates or queries. `alloc` returns memory aligned to at least 16 bytes, or NULL. */
+/** Memory hooks for the context's own memory: its character arrays, rigs and pose
+ * buffers. Enliven allocates only in create/destroy/load/record calls, never in updates or
+ * queries. Two offline tools use the global heap instead: recorders, and the expression
+ * compiler (muParser) with its evaluators. `alloc` returns memory aligned to at least
+ * 16 bytes, or NULL. */
 typedef struct enl_allocator {
   void* (*alloc)(size_t size, void* user_data);
   void (*free)(void* ptr, void* user_data);
