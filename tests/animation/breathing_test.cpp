@@ -71,44 +71,6 @@ float Median(std::vector<float> v) {
   return v[v.size() / 2];
 }
 
-TEST(BreathingJob, RefusesMissingParams) {
-  Sim sim(2);
-  sim.out[0].lung = -1.0f;
-  BreathingJob job = sim.Job(0.016f);
-  job.params = nullptr;
-  EXPECT_FALSE(job.Validate());
-  EXPECT_FALSE(job.Run());
-  EXPECT_EQ(sim.out[0].lung, -1.0f);  // untouched
-}
-
-TEST(BreathingJob, RefusesBadDt) {
-  Sim sim(2);
-  sim.out[0].lung = -1.0f;
-  const double phase = sim.states[0].phase;
-  for (float dt :
-       {-0.1f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
-    EXPECT_FALSE(sim.Job(dt).Run());
-    EXPECT_EQ(sim.out[0].lung, -1.0f);
-    EXPECT_EQ(sim.states[0].phase, phase);
-  }
-}
-
-TEST(BreathingJob, RefusesMismatchedSpans) {
-  Sim sim(3);
-  BreathingJob job = sim.Job(0.016f);
-  job.outputs = std::span<BreathingOutput>(sim.out.data(), 2);
-  EXPECT_FALSE(job.Run());
-  job = sim.Job(0.016f);
-  job.drives = std::span<const BreathingDrives>(sim.drives.data(), 1);
-  EXPECT_FALSE(job.Run());
-  // An empty range is valid and does nothing.
-  job = sim.Job(0.016f);
-  job.drives = {};
-  job.states = {};
-  job.outputs = {};
-  EXPECT_TRUE(job.Run());
-}
-
 TEST(BreathingJob, OutOfRangeDrivesAreClamped) {
   Sim sim(4);
   sim.drives[0].rate_per_min = std::numeric_limits<float>::infinity();

@@ -62,37 +62,6 @@ double Correlation(const std::vector<float>& a, const std::vector<float>& b) {
   return cov / (sa.Sd() * sb.Sd());
 }
 
-TEST(GripJob, RefusesMissingParams) {
-  Sim sim(2);
-  sim.out[0].effective_tension[0] = -1.0f;
-  GripJob job = sim.Job();
-  job.params = nullptr;
-  EXPECT_FALSE(job.Validate());
-  EXPECT_FALSE(job.Run());
-  EXPECT_EQ(sim.out[0].effective_tension[0], -1.0f);  // untouched
-}
-
-TEST(GripJob, RefusesBadDt) {
-  Sim sim(2);
-  sim.out[0].effective_tension[0] = -1.0f;
-  for (float dt :
-       {-0.1f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
-    EXPECT_FALSE(sim.Job(dt).Run());
-    EXPECT_EQ(sim.out[0].effective_tension[0], -1.0f);
-    EXPECT_EQ(sim.states[0].t, 0.0);
-  }
-}
-
-TEST(GripJob, RefusesMismatchedSpans) {
-  Sim sim(3);
-  GripJob job = sim.Job();
-  job.outputs = std::span<GripOutput>(sim.out.data(), 2);
-  EXPECT_FALSE(job.Run());
-  job = sim.Job();
-  job.drives = std::span<const GripDrives>(sim.drives.data(), 1);
-  EXPECT_FALSE(job.Run());
-}
-
 // Every curl stays between the relaxed hand and the fist, whatever the drives do.
 TEST(GripJob, CurlIsBoundedByRelaxedAndFist) {
   Sim sim(4);

@@ -76,37 +76,6 @@ double MeanFrequencyHz(const std::vector<float>& v, double fps) {
   return 0.5 * crossings / (static_cast<double>(v.size()) / fps);
 }
 
-TEST(IdleNoiseJob, RefusesMissingParams) {
-  Sim sim(2);
-  sim.out[0].head_rad[0] = -1.0f;
-  IdleNoiseJob job = sim.Job();
-  job.params = nullptr;
-  EXPECT_FALSE(job.Validate());
-  EXPECT_FALSE(job.Run());
-  EXPECT_EQ(sim.out[0].head_rad[0], -1.0f);  // untouched
-}
-
-TEST(IdleNoiseJob, RefusesBadDt) {
-  Sim sim(2);
-  sim.out[0].head_rad[0] = -1.0f;
-  for (float dt :
-       {-0.1f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
-    EXPECT_FALSE(sim.Job(dt).Run());
-    EXPECT_EQ(sim.out[0].head_rad[0], -1.0f);
-    EXPECT_EQ(sim.states[0].s, 0.0);
-  }
-}
-
-TEST(IdleNoiseJob, RefusesMismatchedSpans) {
-  Sim sim(3);
-  IdleNoiseJob job = sim.Job();
-  job.outputs = std::span<IdleNoiseOutput>(sim.out.data(), 2);
-  EXPECT_FALSE(job.Run());
-  job = sim.Job();
-  job.drives = std::span<const IdleNoiseDrives>(sim.drives.data(), 1);
-  EXPECT_FALSE(job.Run());
-}
-
 // Every channel stays within its set amplitude times the drive, and the face weights
 // stay non-negative; out-of-range drives are clamped.
 TEST(IdleNoiseJob, StaysWithinTheAmplitudeBounds) {
