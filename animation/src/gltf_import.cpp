@@ -239,11 +239,13 @@ std::vector<std::string> ReadMorphNames(const tinygltf::Model& model) {
 
 bool LoadFromBytes(std::span<const uint8_t> bytes, const std::string* base_dir,
                    const std::string& source, std::string rig_name, RigDesc* out,
-                   std::string* error) {
-  auto fail = [&](const std::string& message) {
+                   std::string* error, GltfErrorKind* kind) {
+  auto fail = [&](const std::string& message, GltfErrorKind what = GltfErrorKind::kInvalid) {
     if (error) *error = source + ": " + message;
+    if (kind) *kind = what;
     return false;
   };
+  if (kind) *kind = GltfErrorKind::kNone;
   if (!out) return fail("output rig description is null");
   if (bytes.empty()) return fail("no data");
   if (bytes.size() > std::numeric_limits<unsigned int>::max())
@@ -259,7 +261,8 @@ bool LoadFromBytes(std::span<const uint8_t> bytes, const std::string* base_dir,
   const std::string unsupported = FirstUnsupportedRequiredExtension(json_text);
   if (!unsupported.empty())
     return fail("requires the glTF extension '" + unsupported +
-                "', which the Enliven importer does not support");
+                    "', which the Enliven importer does not support",
+                GltfErrorKind::kUnsupported);
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&SkipImage, nullptr);
@@ -291,17 +294,20 @@ bool LoadFromBytes(std::span<const uint8_t> bytes, const std::string* base_dir,
 
 }  // namespace
 
-bool LoadRigDescFromGltfFile(const std::string& path, RigDesc* out, std::string* error) {
+bool LoadRigDescFromGltfFile(const std::string& path, RigDesc* out, std::string* error,
+                             GltfErrorKind* kind) {
   const std::string source = "glTF file '" + path + "'";
   std::ifstream file(path, std::ios::binary);
   if (!file) {
     if (error) *error = source + ": cannot be opened";
+    if (kind) *kind = GltfErrorKind::kIo;
     return false;
   }
   const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(file)),
                                    std::istreambuf_iterator<char>());
   if (file.bad()) {
     if (error) *error = source + ": read error";
+    if (kind) *kind = GltfErrorKind::kIo;
     return false;
   }
   const std::filesystem::path fs_path(path);
@@ -309,11 +315,12 @@ bool LoadRigDescFromGltfFile(const std::string& path, RigDesc* out, std::string*
   const std::string base_dir = fs_path.parent_path().string();
   std::string rig_name = fs_path.stem().string();
   if (rig_name.empty()) rig_name = "gltf";
-  return LoadFromBytes(bytes, &base_dir, source, std::move(rig_name), out, error);
+  return LoadFromBytes(bytes, &base_dir, source, std::move(rig_name), out, error, kind);
 }
 
-bool LoadRigDescFromGltfMemory(std::span<const uint8_t> bytes, RigDesc* out, std::string* error) {
-  return LoadFromBytes(bytes, nullptr, "glTF data in memory", "gltf", out, error);
+bool LoadRigDescFromGltfMemory(std::span<const uint8_t> bytes, RigDesc* out, std::string* error,
+                               GltfErrorKind* kind) {
+  return LoadFromBytes(bytes, nullptr, "glTF data in memory", "gltf", out, error, kind);
 }
 
 }  // namespace enliven::animation

@@ -2,8 +2,6 @@
 // SPDX-License-Identifier: MIT
 // Rigs: the built-in character and glTF files.
 #include <algorithm>
-#include <cerrno>
-#include <cstdio>
 #include <new>
 #include <string>
 
@@ -72,19 +70,15 @@ enl_result enl_rig_create_from_file(enl_context* context, const char* path, enl_
   ENL_TRY(CheckPointer(path, "path", fn));
   ENL_TRY(CheckPointer(out_rig, "out_rig", fn));
   try {
-    // Tell "cannot read" from "read but unusable" before the parser runs.
-    if (std::FILE* f = std::fopen(path, "rb")) {
-      std::fclose(f);
-    } else {
-      return Fail(ENL_ERROR_IO, "%s: cannot open '%s'", fn, path);
-    }
     enliven::animation::RigDesc desc;
     std::string error;
-    if (!enliven::animation::LoadRigDescFromGltfFile(path, &desc, &error)) {
-      // The importer words a refused required extension as "... does not support".
-      const bool unsupported = error.find("not support") != std::string::npos;
-      return Fail(unsupported ? ENL_ERROR_UNSUPPORTED : ENL_ERROR_INVALID_DATA, "%s: %s", fn,
-                  error.c_str());
+    enliven::animation::GltfErrorKind kind{};
+    if (!enliven::animation::LoadRigDescFromGltfFile(path, &desc, &error, &kind)) {
+      using enliven::animation::GltfErrorKind;
+      const enl_result r = kind == GltfErrorKind::kIo            ? ENL_ERROR_IO
+                           : kind == GltfErrorKind::kUnsupported ? ENL_ERROR_UNSUPPORTED
+                                                                 : ENL_ERROR_INVALID_DATA;
+      return Fail(r, "%s: %s", fn, error.c_str());
     }
     return enliven::bridge::AddRigEntry(context, std::move(desc), fn, out_rig);
   } catch (const std::bad_alloc&) {

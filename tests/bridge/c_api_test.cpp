@@ -118,6 +118,15 @@ TEST_F(CApiCharacter, RigFunctionsRejectBadInput) {
     std::fclose(fp);
   }
   EXPECT_FAILS(enl_rig_create_from_file(ctx, garbage.c_str(), &rig), ENL_ERROR_INVALID_DATA);
+  const std::string meshopt = std::string(ENLIVEN_TEST_OUTPUT_DIR) + "/meshopt.gltf";
+  if (std::FILE* fp = std::fopen(meshopt.c_str(), "wb")) {
+    std::fputs(R"({"asset": {"version": "2.0"}, "extensionsUsed": ["EXT_meshopt_compression"],
+                  "extensionsRequired": ["EXT_meshopt_compression"], "nodes": [{"name": "a"}]})",
+               fp);
+    std::fclose(fp);
+  }
+  EXPECT_FAILS(enl_rig_create_from_file(ctx, meshopt.c_str(), &rig), ENL_ERROR_UNSUPPORTED);
+  EXPECT_NE(std::string(enl_last_error()).find("EXT_meshopt_compression"), std::string::npos);
   EXPECT_FAILS(enl_rig_destroy(nullptr, f.rig()), ENL_ERROR_INVALID_ARGUMENT);
   EXPECT_FAILS(enl_rig_destroy(ctx, enl_rig{0}), ENL_ERROR_INVALID_HANDLE);
   EXPECT_FAILS(enl_rig_destroy(ctx, enl_rig{12345}), ENL_ERROR_INVALID_HANDLE);

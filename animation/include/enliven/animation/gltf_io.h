@@ -15,13 +15,23 @@
 
 namespace enliven::animation {
 
+/// What kind of failure a load was, for callers that map it to their own codes.
+enum class GltfErrorKind : uint8_t {
+  kNone,
+  kIo,           ///< The file could not be opened or read.
+  kInvalid,      ///< Not a readable glTF 2.0 file.
+  kUnsupported,  ///< Valid, but requires an extension the importer does not support.
+};
+
 /// Reads a .gltf or .glb file (chosen by content, not extension) into a rig description:
 /// the node hierarchy of the default scene's skin joints (or all nodes when there is no
 /// skin) as bones, morph-target names from every mesh (mesh.extras.targetNames, else the
 /// accessor names), de-duplicated. Returns false with a message naming the file on error.
-bool LoadRigDescFromGltfFile(const std::string& path, RigDesc* out, std::string* error);
+/// `kind`, when non-null, says what kind of failure it was (kNone on success).
+bool LoadRigDescFromGltfFile(const std::string& path, RigDesc* out, std::string* error,
+                             GltfErrorKind* kind = nullptr);
 bool LoadRigDescFromGltfMemory(std::span<const uint8_t> bytes, RigDesc* out,
-                               std::string* error);
+                               std::string* error, GltfErrorKind* kind = nullptr);
 
 /// Writes `rig` (which must carry a mesh) as a binary glTF: mesh, skin, morph targets and,
 /// when `recording` is non-null and has frames, one animation whose channels carry the
