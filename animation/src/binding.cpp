@@ -58,11 +58,4 @@ RigBinding BindRig(const Rig& rig) {
   return b;
 }
 
-int CountBound(const RigBinding& binding) {
-  int n = 0;
-  for (int32_t i : binding.morph) n += i >= 0;
-  for (int32_t i : binding.bone) n += i >= 0;
-  return n;
-}
-
 }  // namespace enliven::animation

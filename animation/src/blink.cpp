@@ -53,6 +53,13 @@ double BlinkDuration(const BlinkState& s) {
   return s.close_s + s.hold_s + s.reopen_s + std::max(s.offset_s[0], s.offset_s[1]);
 }
 
+// A wink is a deliberate closure: it takes the mean close and reopen times rather than
+// drawing them, so that the same request always looks the same.
+float WinkCloseSeconds(const BlinkParams& p) { return 0.5f * (p.close_min_s + p.close_max_s); }
+float WinkReopenSeconds(const BlinkParams& p) {
+  return WinkCloseSeconds(p) * 0.5f * (p.reopen_ratio_min + p.reopen_ratio_max);
+}
+
 }  // namespace
 
 float BlinkCurve(float t, float close_s, float hold_s, float reopen_s) {
@@ -73,8 +80,8 @@ void RequestBlink(BlinkState& state) { state.pending = 1; }
 
 void RequestWink(BlinkState& s, const BlinkParams& p, Eye eye, float hold_s) {
   const int e = static_cast<int>(eye);
-  const float close_s = 0.5f * (p.close_min_s + p.close_max_s);
-  const float reopen_s = close_s * 0.5f * (p.reopen_ratio_min + p.reopen_ratio_max);
+  const float close_s = WinkCloseSeconds(p);
+  const float reopen_s = WinkReopenSeconds(p);
   const float hold = std::max(hold_s, 0.0f);
   const float t = static_cast<float>(std::min(s.wink_t[e], kIdle));
   if (t <= close_s + s.wink_hold_s[e]) {
@@ -98,8 +105,8 @@ bool BlinkJob::Run() const {
   if (!Validate()) return false;
   const BlinkParams& p = *params;
   const float step = std::min(dt, kBlinkMaxStep);
-  const float wink_close_s = 0.5f * (p.close_min_s + p.close_max_s);
-  const float wink_reopen_s = wink_close_s * 0.5f * (p.reopen_ratio_min + p.reopen_ratio_max);
+  const float wink_close_s = WinkCloseSeconds(p);
+  const float wink_reopen_s = WinkReopenSeconds(p);
   for (size_t i = 0; i < states.size(); ++i) {
     BlinkState& s = states[i];
     const BlinkDrives& d = drives[i];

@@ -109,7 +109,6 @@ class CharacterPool {
   /// Removes a set; its characters stop evaluating it and their outputs go back to
   /// rest. False for an id that is not alive.
   bool RemoveExpressionSet(uint32_t id);
-  bool HasExpressionSet(uint32_t id) const { return ExpressionSlotOf(id) != kInvalid; }
   /// Gives a character the set `id`, 0 for none. The channels the previous set wrote go
   /// back to rest. False for an id that is not alive.
   bool SetExpressions(uint32_t dense, uint32_t id);

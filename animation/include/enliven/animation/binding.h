@@ -22,7 +22,4 @@ struct RigBinding {
 /// suffixes common in exported ARKit sets ("eyeBlink_L" binds eyeBlinkLeft).
 RigBinding BindRig(const Rig& rig);
 
-/// Number of bound entries.
-int CountBound(const RigBinding& binding);
-
 }  // namespace enliven::animation
