@@ -48,14 +48,44 @@ struct BoneNames {
 
 }  // namespace
 
-RigBinding BindRig(const Rig& rig) {
+RigBinding BindRig(const Rig& rig, const BindOverrides& overrides) {
   RigBinding b;
-  for (int c = 0; c < kMorphChannelCount; ++c)
-    b.morph[c] = Match(MorphChannelName(static_cast<MorphChannel>(c)), rig.morph_names());
+  auto source = [](int32_t index, std::string_view got, std::string_view wanted) {
+    return index < 0 ? BindSource::kNone : got == wanted ? BindSource::kExact : BindSource::kName;
+  };
+  for (int c = 0; c < kMorphChannelCount; ++c) {
+    const std::string_view name = MorphChannelName(static_cast<MorphChannel>(c));
+    if (overrides.morph[c] != kBindAuto) {
+      b.morph[c] = overrides.morph[c];
+      b.morph_source[c] = b.morph[c] < 0 ? BindSource::kNone : BindSource::kMapping;
+      continue;
+    }
+    b.morph[c] = Match(name, rig.morph_names());
+    b.morph_source[c] = source(b.morph[c], b.morph[c] < 0 ? "" : rig.morph_names()[b.morph[c]], name);
+  }
   const BoneNames bones{rig.bones()};
-  for (int r = 0; r < kBoneRoleCount; ++r)
-    b.bone[r] = Match(BoneRoleName(static_cast<BoneRole>(r)), bones);
+  for (int r = 0; r < kBoneRoleCount; ++r) {
+    const std::string_view name = BoneRoleName(static_cast<BoneRole>(r));
+    if (overrides.bone[r] != kBindAuto) {
+      b.bone[r] = overrides.bone[r];
+      b.bone_source[r] = b.bone[r] < 0 ? BindSource::kNone : BindSource::kMapping;
+      continue;
+    }
+    b.bone[r] = Match(name, bones);
+    b.bone_source[r] = source(b.bone[r], b.bone[r] < 0 ? "" : bones[b.bone[r]], name);
+  }
   return b;
+}
+
+RigFacing DetectFacing(const Rig& rig, const RigBinding&) {
+  RigFacing f;
+  if (rig.source().format == RigFormat::kVrm0) {
+    f.forward = glm::vec3(0.0f, 0.0f, -1.0f);
+    f.source = FacingSource::kVrm;
+  } else if (rig.source().format == RigFormat::kVrm1) {
+    f.source = FacingSource::kVrm;
+  }
+  return f;
 }
 
 }  // namespace enliven::animation

@@ -206,39 +206,84 @@ std::vector<Bone> ReadBones(const tinygltf::Model& model) {
     for (size_t steps = 0; up >= 0 && node_to_bone[up] < 0 && steps <= n; ++steps) up = parent[up];
     bone.parent = up >= 0 ? node_to_bone[up] : -1;
     bone.rest = NodeRest(model.nodes[node]);
+    bone.node = static_cast<int32_t>(node);
     bones.push_back(std::move(bone));
   }
   return bones;
 }
 
-// One morph per unique name across all meshes. Per target the name comes from
-// mesh.extras.targetNames (Blender, three.js), else the first primitive's extras.targetNames
-// (VRM 0.x exporters), else the POSITION accessor's name, else "target_<i>".
+// The rig morph name of each target of `mesh`: from mesh.extras.targetNames (Blender,
+// three.js), else the first primitive's extras.targetNames (VRM 0.x exporters), else the
+// POSITION accessor's name, else "target_<i>".
+std::vector<std::string> TargetNames(const tinygltf::Model& model, const tinygltf::Mesh& mesh) {
+  std::vector<std::string> out;
+  if (mesh.primitives.empty()) return out;
+  const tinygltf::Primitive& primitive = mesh.primitives[0];
+  std::vector<std::string> target_names = StringArray(mesh.extras, "targetNames");
+  if (target_names.empty()) target_names = StringArray(primitive.extras, "targetNames");
+  for (size_t i = 0; i < primitive.targets.size(); ++i) {
+    std::string name = i < target_names.size() ? target_names[i] : std::string();
+    if (name.empty()) {
+      const auto position = primitive.targets[i].find("POSITION");
+      if (position != primitive.targets[i].end() && position->second >= 0 &&
+          static_cast<size_t>(position->second) < model.accessors.size())
+        name = model.accessors[position->second].name;
+    }
+    if (name.empty()) name = "target_" + std::to_string(i);
+    out.push_back(std::move(name));
+  }
+  return out;
+}
+
+// One morph per unique name across all meshes (the same target list on several meshes is
+// one morph, and its weight drives all of them).
 std::vector<std::string> ReadMorphNames(const tinygltf::Model& model) {
   std::vector<std::string> names;
   std::unordered_set<std::string> seen;
-  for (const tinygltf::Mesh& mesh : model.meshes) {
-    if (mesh.primitives.empty()) continue;
-    const tinygltf::Primitive& primitive = mesh.primitives[0];
-    std::vector<std::string> target_names = StringArray(mesh.extras, "targetNames");
-    if (target_names.empty()) target_names = StringArray(primitive.extras, "targetNames");
-    for (size_t i = 0; i < primitive.targets.size(); ++i) {
-      std::string name = i < target_names.size() ? target_names[i] : std::string();
-      if (name.empty()) {
-        const auto position = primitive.targets[i].find("POSITION");
-        if (position != primitive.targets[i].end() && position->second >= 0 &&
-            static_cast<size_t>(position->second) < model.accessors.size())
-          name = model.accessors[position->second].name;
-      }
-      if (name.empty()) name = "target_" + std::to_string(i);
+  for (const tinygltf::Mesh& mesh : model.meshes)
+    for (std::string& name : TargetNames(model, mesh))
       if (seen.insert(name).second) names.push_back(std::move(name));
-    }
-  }
   return names;
 }
 
+// The nodes that show morph targets, for the binding report and the bake.
+std::vector<MorphMesh> ReadMorphMeshes(const tinygltf::Model& model,
+                                       const std::vector<Bone>& bones) {
+  const size_t n = model.nodes.size();
+  std::vector<int> parent(n, -1);
+  for (size_t i = 0; i < n; ++i)
+    for (int child : model.nodes[i].children)
+      if (child >= 0 && static_cast<size_t>(child) < n && parent[child] < 0)
+        parent[child] = static_cast<int>(i);
+  std::vector<int> bone_of_node(n, -1);
+  for (size_t b = 0; b < bones.size(); ++b)
+    if (bones[b].node >= 0 && static_cast<size_t>(bones[b].node) < n)
+      bone_of_node[bones[b].node] = static_cast<int>(b);
+  std::vector<MorphMesh> out;
+  for (size_t i = 0; i < n; ++i) {
+    const tinygltf::Node& node = model.nodes[i];
+    if (node.mesh < 0 || static_cast<size_t>(node.mesh) >= model.meshes.size()) continue;
+    MorphMesh m;
+    m.targets = TargetNames(model, model.meshes[node.mesh]);
+    if (m.targets.empty()) continue;
+    m.node = node.name;
+    m.node_index = static_cast<int32_t>(i);
+    m.mesh_index = node.mesh;
+    m.skinned = node.skin >= 0;
+    if (!m.skinned) {
+      int up = parent[i];
+      for (size_t steps = 0; up >= 0 && bone_of_node[up] < 0 && steps <= n; ++steps)
+        up = parent[up];
+      if (up >= 0) m.attached_bone = bones[bone_of_node[up]].name;
+    }
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
 bool LoadFromBytes(std::span<const uint8_t> bytes, const std::string* base_dir,
-                   const std::string& source, std::string rig_name, RigDesc* out,
+                   const std::string& source, std::string rig_name, const std::string& path,
+                   RigDesc* out,
                    std::string* error, GltfErrorKind* kind) {
   auto fail = [&](const std::string& message, GltfErrorKind what = GltfErrorKind::kInvalid) {
     if (error) *error = source + ": " + message;
@@ -288,6 +333,12 @@ bool LoadFromBytes(std::span<const uint8_t> bytes, const std::string* base_dir,
   desc.name = std::move(rig_name);
   desc.bones = ReadBones(model);
   desc.morph_names = ReadMorphNames(model);
+  desc.source.path = path;
+  desc.source.format = RigFormat::kGltf;
+  if (model.extensions.count("VRMC_vrm")) desc.source.format = RigFormat::kVrm1;
+  else if (model.extensions.count("VRM")) desc.source.format = RigFormat::kVrm0;
+  desc.source.morph_meshes = ReadMorphMeshes(model, desc.bones);
+  desc.source.extensions_used = model.extensionsUsed;
   *out = std::move(desc);
   return true;
 }
@@ -315,12 +366,13 @@ bool LoadRigDescFromGltfFile(const std::string& path, RigDesc* out, std::string*
   const std::string base_dir = fs_path.parent_path().string();
   std::string rig_name = fs_path.stem().string();
   if (rig_name.empty()) rig_name = "gltf";
-  return LoadFromBytes(bytes, &base_dir, source, std::move(rig_name), out, error, kind);
+  return LoadFromBytes(bytes, &base_dir, source, std::move(rig_name), path, out, error, kind);
 }
 
 bool LoadRigDescFromGltfMemory(std::span<const uint8_t> bytes, RigDesc* out, std::string* error,
                                GltfErrorKind* kind) {
-  return LoadFromBytes(bytes, nullptr, "glTF data in memory", "gltf", out, error, kind);
+  return LoadFromBytes(bytes, nullptr, "glTF data in memory", "gltf", std::string(), out, error,
+                       kind);
 }
 
 }  // namespace enliven::animation

@@ -122,6 +122,7 @@ bool Rig::Build(RigDesc desc, Rig* out, std::string* error) {
   }
   rig.morph_names_ = std::move(desc.morph_names);
   rig.mesh_ = std::move(desc.mesh);
+  rig.source_ = std::move(desc.source);
   *out = std::move(rig);
   return true;
 }

@@ -19,6 +19,95 @@ struct Bone {
   std::string name;
   int32_t parent = -1;  ///< Index of the parent bone, -1 for a root. Always < own index.
   Transform rest;       ///< Rest (bind) local transform in the parent's space.
+  int32_t node = -1;    ///< The glTF node it was read from; -1 for rigs made in code.
+};
+
+/// What kind of file a rig came from.
+enum class RigFormat : uint8_t {
+  kCode = 0,  ///< Built in code (RigDesc by hand, the built-in character).
+  kGltf,      ///< Plain glTF 2.0.
+  kVrm0,      ///< VRM 0.x (the `VRM` extension).
+  kVrm1,      ///< VRM 1.0 (`VRMC_vrm`).
+};
+
+/// One entry of a VRM humanoid map. `role` is spelt as VRM 1.0 spells it ("hips",
+/// "leftThumbMetacarpal"); VRM 0.x names are converted on import (its thumbProximal /
+/// thumbIntermediate / thumbDistal become thumbMetacarpal / thumbProximal / thumbDistal).
+struct HumanoidBone {
+  std::string role;
+  std::string bone;  ///< The rig bone's name.
+};
+
+/// How an expression treats the blink, look-at or mouth expressions while it is active
+/// (VRM 1.0 override*; VRM 0.x has none).
+enum class ExpressionOverride : uint8_t { kNone = 0, kBlock, kBlend };
+
+/// One morph target an expression moves, and by how much at expression weight 1.
+struct MorphBind {
+  std::string morph;     ///< The rig morph's name.
+  float weight = 1.0f;   ///< [0, 1] (VRM 0.x's 0..100 is divided by 100 on import).
+};
+
+/// A named expression of the file (a VRM 1.0 expression, a VRM 0.x blend shape group).
+struct RigExpression {
+  /// VRM 1.0 preset names for presets ("happy", "angry", "sad", "relaxed", "surprised",
+  /// "blink", "blinkLeft", "blinkRight", "lookUp", "lookDown", "lookLeft", "lookRight",
+  /// "aa", "ih", "ou", "ee", "oh", "neutral"); VRM 0.x presets are converted (joy -> happy,
+  /// sorrow -> sad, fun -> relaxed, a -> aa, blink_l -> blinkLeft, lookup -> lookUp ...).
+  /// Custom expressions keep their own name.
+  std::string name;
+  bool preset = false;
+  std::vector<MorphBind> binds;
+  bool is_binary = false;  ///< Weights snap to 0 or 1 (at 0.5).
+  ExpressionOverride override_blink = ExpressionOverride::kNone;
+  ExpressionOverride override_look_at = ExpressionOverride::kNone;
+  ExpressionOverride override_mouth = ExpressionOverride::kNone;
+};
+
+/// A VRM look-at range map: eye angle `input_max_deg` gives `output_scale` (degrees of
+/// bone rotation for type kBone, expression weight for kExpression).
+struct LookAtRangeMap {
+  float input_max_deg = 90.0f;
+  float output_scale = 1.0f;
+};
+
+enum class LookAtType : uint8_t { kNone = 0, kBone, kExpression };
+
+/// The file's look-at description (VRM 1.0 lookAt; VRM 0.x firstPerson).
+struct RigLookAt {
+  LookAtType type = LookAtType::kNone;
+  /// The eyes' point relative to the head bone, in the head bone's space (VRM 1.0
+  /// offsetFromHeadBone, VRM 0.x firstPersonBoneOffset), model units.
+  bool has_offset = false;
+  glm::vec3 offset_from_head{0.0f};
+  LookAtRangeMap horizontal_inner, horizontal_outer, vertical_down, vertical_up;
+};
+
+/// A node that shows morph targets, and which rig morph each of its targets is.
+struct MorphMesh {
+  std::string node;                  ///< The node's name (for reports), maybe empty.
+  int32_t node_index = -1;           ///< glTF node index.
+  int32_t mesh_index = -1;           ///< glTF mesh index.
+  std::vector<std::string> targets;  ///< Rig morph name per target, in the mesh's order.
+  bool skinned = false;              ///< The node has a skin.
+  /// For a mesh that is not skinned: the nearest ancestor that is a bone ("" if none),
+  /// i.e. the bone it moves with rigidly.
+  std::string attached_bone;
+};
+
+/// What a file said beyond bones and morph names: kept for binding, the binding report
+/// and baking back onto the file. Empty for rigs made in code.
+struct RigSource {
+  RigFormat format = RigFormat::kCode;
+  std::string path;  ///< The file read ("" from memory or code); a bake writes it back.
+  std::vector<HumanoidBone> humanoid;
+  std::vector<RigExpression> expressions;
+  RigLookAt look_at;
+  std::vector<MorphMesh> morph_meshes;
+  std::vector<std::string> extensions_used;  ///< The file's extensionsUsed.
+  /// What the importer did that a user may want to know ("EXT_meshopt_compression:
+  /// decoded", "KHR_draco_mesh_compression: geometry not decoded, not needed to bind").
+  std::vector<std::string> notes;
 };
 
 /// The editable description a Rig is built from (by code, by the built-in character, or
@@ -28,6 +117,7 @@ struct RigDesc {
   std::vector<Bone> bones;
   std::vector<std::string> morph_names;  ///< Unique morph-target names.
   std::optional<MeshData> mesh;          ///< Optional skinned geometry (bake only).
+  RigSource source;                      ///< What the file said (glTF/VRM imports).
 };
 
 /// An immutable rig: bones with parents and rest transforms, morph targets by name.
@@ -44,6 +134,7 @@ class Rig {
   std::span<const Bone> bones() const { return bones_; }
   std::span<const std::string> morph_names() const { return morph_names_; }
   const MeshData* mesh() const { return mesh_ ? &*mesh_ : nullptr; }
+  const RigSource& source() const { return source_; }
 
   /// Exact-name lookups; -1 when absent. For binding and tools, never per frame.
   int32_t FindBone(std::string_view name) const;
@@ -57,6 +148,7 @@ class Rig {
   std::vector<Bone> bones_;
   std::vector<std::string> morph_names_;
   std::optional<MeshData> mesh_;
+  RigSource source_;
 };
 
 }  // namespace enliven::animation
