@@ -19,6 +19,7 @@
 
 #include "enliven/animation/default_character.h"
 #include "gltf_glb.h"
+#include "support/assets.h"
 
 #ifndef ENLIVEN_TEST_OUTPUT_DIR
 #define ENLIVEN_TEST_OUTPUT_DIR "."
@@ -31,9 +32,6 @@
 #endif
 #ifndef ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT
 #define ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT ""
-#endif
-#ifndef ENLIVEN_ASSETS_DIR_DEFAULT
-#define ENLIVEN_ASSETS_DIR_DEFAULT ""
 #endif
 
 namespace enliven::animation {
@@ -733,22 +731,6 @@ TEST(GltfIo, MemoryImportDoesNotReadExternalFiles) {
 // ---------------------------------------------------------------------------------------
 // Third-party files (shared/assets, see its README.md).
 
-std::optional<fs::path> AssetsDir() {
-  const char* environment = std::getenv("ENLIVEN_ASSETS_DIR");
-  for (const char* candidate :
-       {environment, static_cast<const char*>(ENLIVEN_ASSETS_DIR_DEFAULT)}) {
-    std::error_code ec;
-    if (candidate && *candidate && fs::is_directory(candidate, ec)) return fs::path(candidate);
-  }
-  return std::nullopt;
-}
-
-#define ENLIVEN_REQUIRE_ASSETS(dir)                                                        \
-  const std::optional<fs::path> dir = AssetsDir();                                         \
-  if (!dir)                                                                                \
-  GTEST_SKIP() << "third-party models not found: set ENLIVEN_ASSETS_DIR (environment) or " \
-                  "the CMake cache variable ENLIVEN_ASSETS_DIR to the shared/assets folder"
-
 Rig LoadAsset(const fs::path& path) {
   RigDesc desc;
   std::string error;
@@ -757,8 +739,8 @@ Rig LoadAsset(const fs::path& path) {
 }
 
 TEST(GltfIoAssets, RobotExpressiveHasHeadNeckAndFaceMorphs) {
-  ENLIVEN_REQUIRE_ASSETS(dir);
-  const Rig rig = LoadAsset(*dir / "RobotExpressive" / "RobotExpressive.glb");
+  ENLIVEN_ASSETS(dir);
+  const Rig rig = LoadAsset(test::Asset(dir, "RobotExpressive/RobotExpressive.glb"));
   EXPECT_EQ(rig.name(), "RobotExpressive");
   const int32_t head = rig.FindBone("Head");
   const int32_t neck = rig.FindBone("Neck");
@@ -773,16 +755,16 @@ TEST(GltfIoAssets, RobotExpressiveHasHeadNeckAndFaceMorphs) {
 }
 
 TEST(GltfIoAssets, AnimatedMorphSphereNamesTargetsFromAccessors) {
-  ENLIVEN_REQUIRE_ASSETS(dir);
-  const Rig rig = LoadAsset(*dir / "AnimatedMorphSphere" / "AnimatedMorphSphere.gltf");
+  ENLIVEN_ASSETS(dir);
+  const Rig rig = LoadAsset(test::Asset(dir, "AnimatedMorphSphere/AnimatedMorphSphere.gltf"));
   ASSERT_EQ(rig.morph_names().size(), 2u);
   EXPECT_EQ(rig.morph_names()[0], "Ship");
   EXPECT_EQ(rig.morph_names()[1], "Blob");
 }
 
 TEST(GltfIoAssets, CesiumManUnnamedJointsGetUniqueNames) {
-  ENLIVEN_REQUIRE_ASSETS(dir);
-  const Rig rig = LoadAsset(*dir / "CesiumMan" / "CesiumMan.glb");
+  ENLIVEN_ASSETS(dir);
+  const Rig rig = LoadAsset(test::Asset(dir, "CesiumMan/CesiumMan.glb"));
   EXPECT_GE(rig.bones().size(), 19u);  // 19 joints plus their ancestors
   for (const Bone& bone : rig.bones()) EXPECT_EQ(bone.name.rfind("node_", 0), 0u) << bone.name;
   // Node 0 carries a matrix (Z-up to Y-up); its decomposition must be a valid rest.
@@ -790,8 +772,8 @@ TEST(GltfIoAssets, CesiumManUnnamedJointsGetUniqueNames) {
 }
 
 TEST(GltfIoAssets, GodetteVrmHasFifteenFaceTargets) {
-  ENLIVEN_REQUIRE_ASSETS(dir);
-  const Rig rig = LoadAsset(*dir / "Godette_vrm" / "Godette_vrm_v4.vrm");
+  ENLIVEN_ASSETS(dir);
+  const Rig rig = LoadAsset(test::Asset(dir, "Godette_vrm/Godette_vrm_v4.vrm"));
   ASSERT_EQ(rig.morph_names().size(), 15u);
   for (const char* morph : {"blink_left", "blink_right", "ah", "ih", "uu", "ee", "oh", "look_up",
                             "look_down", "look_left", "look_right", "angled_eyebrows"})
@@ -802,21 +784,21 @@ TEST(GltfIoAssets, GodetteVrmHasFifteenFaceTargets) {
 }
 
 TEST(GltfIoAssets, MorphStressTestHasKeyNames) {
-  ENLIVEN_REQUIRE_ASSETS(dir);
-  const Rig rig = LoadAsset(*dir / "MorphStressTest" / "MorphStressTest.gltf");
+  ENLIVEN_ASSETS(dir);
+  const Rig rig = LoadAsset(test::Asset(dir, "MorphStressTest/MorphStressTest.gltf"));
   ASSERT_EQ(rig.morph_names().size(), 8u);
   for (int i = 0; i < 8; ++i) EXPECT_EQ(rig.morph_names()[i], "Key " + std::to_string(i + 1));
 }
 
 TEST(GltfIoAssets, OtherModelsLoadIntoValidRigs) {
-  ENLIVEN_REQUIRE_ASSETS(dir);
-  EXPECT_GE(LoadAsset(*dir / "Fox" / "Fox.glb").FindBone("b_Head_05"), 0);
+  ENLIVEN_ASSETS(dir);
+  EXPECT_GE(LoadAsset(test::Asset(dir, "Fox/Fox.glb")).FindBone("b_Head_05"), 0);
   // Two joints under the skinned mesh's own node, which joins as their ancestor.
-  const Rig simple = LoadAsset(*dir / "SimpleSkin" / "SimpleSkin.gltf");
+  const Rig simple = LoadAsset(test::Asset(dir, "SimpleSkin/SimpleSkin.gltf"));
   ASSERT_EQ(simple.bones().size(), 3u);
   EXPECT_EQ(simple.bones()[2].name, "node_2");
   EXPECT_EQ(simple.bones()[2].parent, simple.FindBone("node_1"));
-  EXPECT_GT(LoadAsset(*dir / "debug_robot_vrm" / "debug_robot.vrm").bones().size(), 50u);
+  EXPECT_GT(LoadAsset(test::Asset(dir, "debug_robot_vrm/debug_robot.vrm")).bones().size(), 50u);
 }
 
 // ---------------------------------------------------------------------------------------
