@@ -45,10 +45,25 @@ constexpr FingerRole kFingerRoles[] = {
 
 glm::vec3 Position(const glm::mat4& m) { return glm::vec3(m[3]); }
 
+// The rotation of a matrix's columns with their scale removed.
+glm::quat RigidRotation(const glm::mat4& m) {
+  const glm::mat3 r(m);
+  return glm::normalize(glm::quat_cast(
+      glm::mat3(glm::normalize(r[0]), glm::normalize(r[1]), glm::normalize(r[2]))));
+}
+
+// A small rotation about the character's axes (x about its left, y up, z forward), in a
+// bone's local axes.
+glm::quat SmallRotationIn(const glm::mat3& axes, float x, float y, float z) {
+  const glm::vec3 v = axes * glm::vec3(x, y, z);
+  return SmallRotation(v.x, v.y, v.z);
+}
+
 }  // namespace
 
 BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBinding& binding,
-                            const std::vector<int32_t>& driven_bones) {
+                            const std::vector<int32_t>& driven_bones,
+                            const animation::RigFacing& facing) {
   BodyBinding body;
   const auto scratch = static_cast<int16_t>(driven_bones.size());
   body.slot.fill(scratch);
@@ -78,11 +93,29 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
     const glm::vec3 axis = glm::cross(along, to_body);
     if (glm::length(axis) > 1e-6f) axis_model[h] = glm::normalize(axis);
   }
+  // The character's axes in each body bone's local frame, and the shoulders' lift in
+  // their parents' units.
+  const glm::mat3 character_axes(glm::cross(facing.up, facing.forward), facing.up, facing.forward);
+  auto axes_of = [&](BoneRole role) {
+    const glm::mat4* m = at(role);
+    return m ? glm::mat3_cast(glm::inverse(RigidRotation(*m))) * character_axes : character_axes;
+  };
+  body.chest_axes = axes_of(BoneRole::kChest);
+  const BoneRole shoulders[2] = {BoneRole::kLeftShoulder, BoneRole::kRightShoulder};
+  const auto bones = rig.bones();
+  for (int h = 0; h < 2; ++h) {
+    body.shoulder_axes[h] = axes_of(shoulders[h]);
+    const int32_t b = binding.bone[static_cast<int>(shoulders[h])];
+    if (b >= 0 && bones[b].parent >= 0)
+      body.shoulder_lift[h] = glm::inverse(glm::mat3(model[bones[b].parent])) * facing.up;
+    else if (b >= 0)
+      body.shoulder_lift[h] = facing.up;
+  }
   for (const FingerRole& f : kFingerRoles) {
     const int32_t b = binding.bone[static_cast<int>(f.role)];
     if (b < 0 || body.slot[static_cast<int>(f.role)] == scratch) continue;
-    // The local frame of a bone is its model rest rotation.
-    const glm::quat rest = glm::quat_cast(glm::mat3(model[b]));
+    // The local frame of a bone is its model rest rotation (without the rig's scale).
+    const glm::quat rest = RigidRotation(model[b]);
     const glm::vec3 local = glm::normalize(glm::inverse(rest) * axis_model[f.hand]);
     body.fingers.push_back({body.slot[static_cast<int>(f.role)], f.hand, f.finger, f.joint, local});
   }
@@ -98,16 +131,17 @@ void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& 
   slot(BoneRole::kBreastbone).scale =
       glm::vec3(breathing.breastbone_scale[0], breathing.breastbone_scale[1],
                 breathing.breastbone_scale[2]);
-  slot(BoneRole::kChest).rotation = SmallRotation(noise.chest_rad[0] + breathing.chest_pitch_rad,
-                                                  noise.chest_rad[1], noise.chest_rad[2]);
+  slot(BoneRole::kChest).rotation =
+      SmallRotationIn(body.chest_axes, noise.chest_rad[0] + breathing.chest_pitch_rad,
+                      noise.chest_rad[1], noise.chest_rad[2]);
   animation::Transform& ls = slot(BoneRole::kLeftShoulder);
-  ls.translation.y = breathing.shoulder_lift_m;
-  ls.rotation = SmallRotation(noise.left_shoulder_rad[0], noise.left_shoulder_rad[1],
-                              noise.left_shoulder_rad[2]);
+  ls.translation = breathing.shoulder_lift_m * body.shoulder_lift[0];
+  ls.rotation = SmallRotationIn(body.shoulder_axes[0], noise.left_shoulder_rad[0],
+                                noise.left_shoulder_rad[1], noise.left_shoulder_rad[2]);
   animation::Transform& rs = slot(BoneRole::kRightShoulder);
-  rs.translation.y = breathing.shoulder_lift_m;
-  rs.rotation = SmallRotation(noise.right_shoulder_rad[0], noise.right_shoulder_rad[1],
-                              noise.right_shoulder_rad[2]);
+  rs.translation = breathing.shoulder_lift_m * body.shoulder_lift[1];
+  rs.rotation = SmallRotationIn(body.shoulder_axes[1], noise.right_shoulder_rad[0],
+                                noise.right_shoulder_rad[1], noise.right_shoulder_rad[2]);
   // The neck and head (with their noise) are the gaze stage's: it turns them and scales
   // their noise down while the character tracks a target.
   // sin/cos of every half curl as one vector loop over the whole grip output (the

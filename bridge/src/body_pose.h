@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
+
 #include "enliven/animation/binding.h"
 #include "enliven/animation/breathing.h"
 #include "enliven/animation/grip.h"
@@ -29,11 +31,22 @@ struct BodyBinding {
     glm::vec3 axis;  ///< Flexion axis in the bone's local rest frame (unit).
   };
   std::vector<FingerJoint> fingers;
+  /// The chest's and shoulders' motion is given about the character's own axes (pitch
+  /// about its left, yaw about up, roll about forward); these turn such a small rotation
+  /// vector into each bone's local axes: R_rest^-1 * [left up forward]. The identity for
+  /// rigs whose bones carry no rest rotation (the built-in one).
+  glm::mat3 chest_axes{1.0f};
+  std::array<glm::mat3, 2> shoulder_axes{glm::mat3(1.0f), glm::mat3(1.0f)};
+  /// One metre of shoulder lift along the character's up, in each shoulder's parent
+  /// space: the rig's own units (a 0.01 armature makes it 100 units).
+  std::array<glm::vec3, 2> shoulder_lift{glm::vec3(0, 1, 0), glm::vec3(0, 1, 0)};
 };
 
 /// `driven_bones` are the rig bone indices of the character's offsets, in order.
+/// `facing` is the rig's model-space facing (binding.h's DetectFacing).
 BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBinding& binding,
-                            const std::vector<int32_t>& driven_bones);
+                            const std::vector<int32_t>& driven_bones,
+                            const animation::RigFacing& facing);
 
 /// Writes the offsets of the bones the body controllers own. `offsets` has one slot per
 /// driven bone plus the scratch slot that unbound roles write to.

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
 // Gaze: attention targets, world transforms, facing, eye outputs, wander, limits.
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -143,7 +144,13 @@ enl_result enl_character_set_facing(enl_context* context, enl_character characte
   ENL_TRY(CheckPointer(up, "up", fn));
   if (!Finite(forward, 3) || !Finite(up, 3))
     return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: forward and up must be finite", fn);
-  const glm::vec3 f(forward[0], forward[1], forward[2]), u(up[0], up[1], up[2]);
+  // Divided by the largest component first: a huge finite vector's squared length would
+  // overflow float and normalise to NaN.
+  auto shrunk = [](const float* v) {
+    const float m = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+    return m > 0.0f ? glm::vec3(v[0] / m, v[1] / m, v[2] / m) : glm::vec3(0.0f);
+  };
+  const glm::vec3 f = shrunk(forward), u = shrunk(up);
   if (glm::length(f) < 1e-6f || glm::length(u) < 1e-6f)
     return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: forward and up must not be zero", fn);
   enliven::animation::HeadAxes axes;

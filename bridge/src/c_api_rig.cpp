@@ -28,8 +28,9 @@ enl_result AddRigEntry(enl_context* context, animation::RigDesc desc, const char
     if (bone >= 0 && std::find(entry->driven_bones.begin(), entry->driven_bones.end(), bone) ==
                          entry->driven_bones.end())
       entry->driven_bones.push_back(bone);
-  entry->body = MakeBodyBinding(entry->rig, entry->binding, entry->driven_bones);
-  entry->gaze = MakeGazeBinding(entry->rig, entry->binding, entry->driven_bones);
+  entry->facing = animation::DetectFacing(entry->rig, entry->binding);
+  entry->body = MakeBodyBinding(entry->rig, entry->binding, entry->driven_bones, entry->facing);
+  entry->gaze = MakeGazeBinding(entry->rig, entry->binding, entry->driven_bones, entry->facing);
   const auto scratch = static_cast<int32_t>(entry->rig.morph_names().size());
   for (int c = 0; c < animation::kMorphChannelCount; ++c)
     entry->face_index[c] = entry->binding.morph[c] >= 0 ? entry->binding.morph[c] : scratch;

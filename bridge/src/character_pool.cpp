@@ -150,6 +150,8 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   pose_.push_back(std::move(pose));
   weights_.push_back(pose_.back().weights.data());
   gaze_.Push(seed);
+  gaze_.input(dense).facing.forward = rig.facing.forward;
+  gaze_.input(dense).facing.up = rig.facing.up;
   mood_.Push();
   return (slot_generation_[slot] << kSlotBits) | (slot + 1);
 }

@@ -34,6 +34,7 @@ namespace enliven::bridge {
 struct RigEntry {
   animation::Rig rig;
   animation::RigBinding binding;
+  animation::RigFacing facing;  ///< Which way the rig faces; each character starts so.
   std::vector<int32_t> driven_bones;  ///< Rig bone indices the pose carries, in role order.
   BodyBinding body;
   GazeBinding gaze;

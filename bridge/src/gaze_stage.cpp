@@ -54,7 +54,12 @@ Axes AxesInP(const GazeBinding& g, const animation::HeadAxes& facing) {
 
 // World transform of P this frame.
 glm::mat4 ChainParentWorldOf(const GazeInput& in, const GazeBinding& g, const PoseBuffers& pose) {
-  if (in.world_is_chain_parent) return in.world;
+  // The engine's world matrix of the parent bone carries the rig's scale; P does not.
+  if (in.world_is_chain_parent)
+    return in.world * glm::mat4(glm::vec4(1.0f / g.parent_scale.x, 0.0f, 0.0f, 0.0f),
+                                glm::vec4(0.0f, 1.0f / g.parent_scale.y, 0.0f, 0.0f),
+                                glm::vec4(0.0f, 0.0f, 1.0f / g.parent_scale.z, 0.0f),
+                                glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
   glm::mat4 pw = in.world * g.parent_model;
   // The parent's own offset (breathing and noise on the chest) turns the chain with it.
   if (g.parent_driven) pw = pw * glm::mat4_cast(pose.offsets[g.parent_slot].rotation);
