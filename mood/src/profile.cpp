@@ -9,7 +9,7 @@
 #include <cstring>
 #include <limits>
 
-#include "profile_json.h"
+#include "enliven/mood/json_source.h"
 
 namespace enliven::mood {
 namespace {
@@ -47,7 +47,7 @@ bool Fail(ProfileError* error, std::string key, std::string message) {
 }
 
 std::string OutputPointer(int output) {
-  return "/outputs/" + profile_json::EscapePointerToken(ProfileOutputName(output));
+  return "/outputs/" + json_source::EscapePointerToken(ProfileOutputName(output));
 }
 
 std::string Number(float v) {
@@ -193,7 +193,7 @@ bool Profile::Compile(const ProfileDesc& desc, Profile* out, ProfileError* error
         if (i < 0 || i >= kProfileInputCount)
           return Fail(error, term_where + "/inputs", "input " + std::to_string(i) + " is unknown");
         const std::string input_where =
-            term_where + "/inputs/" + profile_json::EscapePointerToken(kInputNames[i]);
+            term_where + "/inputs/" + json_source::EscapePointerToken(kInputNames[i]);
         if (seen[i]) return Fail(error, input_where, "input listed twice");
         seen[i] = true;
         if (!std::isfinite(iw.weight))
@@ -234,7 +234,7 @@ bool Profile::Compile(const ProfileDesc& desc, Profile* out, ProfileError* error
         break;
       default:
         return Fail(error,
-                    "/blink_override/" + profile_json::EscapePointerToken(ProfileOutputName(c)),
+                    "/blink_override/" + json_source::EscapePointerToken(ProfileOutputName(c)),
                     "blink override is none, block or blend");
     }
   }

@@ -2,16 +2,17 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// Private helpers of the profile loader. nlohmann-json 3.11 keeps no source positions, so
-// the loader finds them itself: JsonIndex walks the text once (strings with escapes,
-// comments, nested values) and records where every key and value starts, by JSON pointer.
+// Source positions for the JSON file loaders (profiles, rig mappings): nlohmann-json 3.11
+// keeps none, so the loaders find them themselves. JsonIndex walks the text once (strings
+// with escapes, comments, nested values) and records where every key and value starts, by
+// JSON pointer. Offline only: it allocates.
 
 #include <cstddef>
 #include <string>
 #include <string_view>
 #include <unordered_map>
 
-namespace enliven::mood::profile_json {
+namespace enliven::mood::json_source {
 
 /// One JSON pointer token (RFC 6901): '~' -> "~0", '/' -> "~1".
 std::string EscapePointerToken(std::string_view token);
@@ -51,4 +52,4 @@ class JsonIndex {
   friend class Scanner;
 };
 
-}  // namespace enliven::mood::profile_json
+}  // namespace enliven::mood::json_source
