@@ -15,6 +15,7 @@ endif()
 option(ENLIVEN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ENLIVEN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ENLIVEN_BUILD_DEMOS "Build the demo programs" ON)
+option(ENLIVEN_BUILD_TOOLS "Build the enliven command line" ON)
 set(ENLIVEN_ASSETS_DIR "" CACHE PATH
     "Folder of third-party test models (shared/assets); tests that need it skip when empty")
 
@@ -39,12 +40,15 @@ target_compile_options(enliven_warnings INTERFACE
 add_library(enliven_codegen INTERFACE)
 target_compile_options(enliven_codegen INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
 
+if(ENLIVEN_BUILD_DEMOS OR ENLIVEN_BUILD_TOOLS)
+  find_package(CLI11 CONFIG REQUIRED)
+endif()
+
 add_subdirectory(animation)
 add_subdirectory(mood)
 add_subdirectory(bridge)
 
 if(ENLIVEN_BUILD_DEMOS)
-  find_package(CLI11 CONFIG REQUIRED)
   add_subdirectory(demos)
 endif()
 

@@ -11,9 +11,18 @@ file(GLOB ENLIVEN_BRIDGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/s
 add_library(enliven ${_enl_kind} ${ENLIVEN_BRIDGE_SOURCES})
 add_library(Enliven::enliven ALIAS enliven)
 target_include_directories(enliven PUBLIC include PRIVATE src)
-target_link_libraries(enliven PUBLIC enliven_mood PRIVATE enliven_warnings enliven_codegen pcg_cpp)
+# nlohmann-json reads mapping files (offline, at rig creation).
+target_link_libraries(enliven PUBLIC enliven_mood
+  PRIVATE enliven_warnings enliven_codegen pcg_cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(enliven PRIVATE ENL_BUILDING_LIBRARY)
 if(ENLIVEN_SHARED)
   target_compile_definitions(enliven PUBLIC ENL_SHARED)
   set_target_properties(enliven PROPERTIES CXX_VISIBILITY_PRESET hidden)
+endif()
+
+# The `enliven` command line (CLI11), over the public C API only.
+if(ENLIVEN_BUILD_TOOLS)
+  add_executable(enliven_cli tools/enliven_tool.cpp)
+  set_target_properties(enliven_cli PROPERTIES OUTPUT_NAME enliven)
+  target_link_libraries(enliven_cli PRIVATE enliven CLI11::CLI11 enliven_warnings)
 endif()

@@ -25,6 +25,10 @@ static_assert(sizeof(enl_affect) == 16 * 4, "enl_affect layout");
 static_assert(sizeof(enl_affect_desc) == 7 * 4, "enl_affect_desc layout");
 static_assert(sizeof(enl_profile_error) == 200, "enl_profile_error layout");
 static_assert(sizeof(enl_profile) == 4, "enl_profile layout");
+static_assert(sizeof(enl_mapping_error) == 200, "enl_mapping_error layout");
+static_assert(sizeof(enl_rig_desc) == 4 * sizeof(void*), "enl_rig_desc layout");
+static_assert(sizeof(enl_rig_info) == 12 * 4, "enl_rig_info layout");
+static_assert(sizeof(enl_binding_entry) == 5 * sizeof(void*), "enl_binding_entry layout");
 
 extern "C" {
 

@@ -2,18 +2,29 @@
 // SPDX-License-Identifier: MIT
 // Rigs: the built-in character and glTF files.
 #include <algorithm>
+#include <cstdio>
 #include <new>
 #include <string>
 
 #include "c_api_checks.h"
 #include "enliven/animation/default_character.h"
 #include "enliven/animation/gltf_io.h"
+#include "rig_mapping.h"
 
 namespace enliven::bridge {
 namespace {
 
-enl_result AddRigEntry(enl_context* context, animation::RigDesc desc, const char* fn,
-                       enl_rig* out_rig) {
+void CopyMappingError(const MappingError& e, enl_mapping_error* out) {
+  if (!out) return;
+  *out = enl_mapping_error{};
+  out->line = e.line;
+  out->column = e.column;
+  std::snprintf(out->key, sizeof(out->key), "%s", e.key.c_str());
+}
+
+// Builds the rig, binds it (with the mapping, if any) and stores it. `mapping` may be null.
+enl_result AddRigEntry(enl_context* context, animation::RigDesc desc, const RigMappingDesc* mapping,
+                       const char* fn, enl_rig* out_rig, enl_mapping_error* out_error) {
   if (context->rigs.size() >= context->max_rigs &&
       std::all_of(context->rigs.begin(), context->rigs.end(),
                   [](const enl_context::RigSlot& s) { return s.rig != nullptr; }))
@@ -23,23 +34,32 @@ enl_result AddRigEntry(enl_context* context, animation::RigDesc desc, const char
   std::string error;
   if (!animation::Rig::Build(std::move(desc), &entry->rig, &error))
     return Fail(ENL_ERROR_INVALID_DATA, "%s: %s", fn, error.c_str());
-  entry->binding = animation::BindRig(entry->rig);
+  CompiledRigMapping compiled;
+  MappingError mapping_error;
+  if (!CompileRigMapping(entry->rig, mapping, &compiled, &mapping_error)) {
+    CopyMappingError(mapping_error, out_error);
+    return Fail(ENL_ERROR_INVALID_DATA, "%s: %s", fn, FormatMappingError(mapping_error).c_str());
+  }
+  entry->binding = compiled.binding;
+  entry->facing = compiled.facing;
+  entry->retarget = std::move(compiled.retarget);
+  entry->report = std::move(compiled.report);
+  entry->report_text = FormatBindingReport(entry->rig, entry->report);
   for (int32_t bone : entry->binding.bone)
     if (bone >= 0 && std::find(entry->driven_bones.begin(), entry->driven_bones.end(), bone) ==
                          entry->driven_bones.end())
       entry->driven_bones.push_back(bone);
-  entry->facing = animation::DetectFacing(entry->rig, entry->binding);
   entry->body = MakeBodyBinding(entry->rig, entry->binding, entry->driven_bones, entry->facing);
   entry->gaze = MakeGazeBinding(entry->rig, entry->binding, entry->driven_bones, entry->facing);
-  const auto scratch = static_cast<int32_t>(entry->rig.morph_names().size());
+  const auto morph_count = static_cast<int32_t>(entry->rig.morph_names().size());
   for (int c = 0; c < animation::kMorphChannelCount; ++c)
-    entry->face_index[c] = entry->binding.morph[c] >= 0 ? entry->binding.morph[c] : scratch;
+    entry->face_index[c] = entry->binding.morph[c] >= 0 ? entry->binding.morph[c] : morph_count + c;
   using animation::MorphChannel;
-  if (entry->binding.morph[static_cast<int>(MorphChannel::kEyeBlinkLeft)] < 0 ||
-      entry->binding.morph[static_cast<int>(MorphChannel::kEyeBlinkRight)] < 0) {
+  if (entry->binding.morph[static_cast<int>(MorphChannel::kEyeBlinkLeft)] < 0 &&
+      entry->retarget.empty()) {
     const std::string message = "rig '" + entry->rig.name() +
-                                "' has no eyeBlinkLeft/eyeBlinkRight morph targets: its "
-                                "characters will not show blinks";
+                                "' has no eyeBlinkLeft/eyeBlinkRight morph targets nor blink "
+                                "expressions: its characters will not show blinks";
     context->Log(ENL_LOG_WARNING, message.c_str());
   }
   const uint32_t id = context->AddRig(std::move(entry));
@@ -48,7 +68,60 @@ enl_result AddRigEntry(enl_context* context, animation::RigDesc desc, const char
   return ENL_OK;
 }
 
+enl_result LoadError(animation::GltfErrorKind kind, const std::string& error, const char* fn) {
+  using animation::GltfErrorKind;
+  const enl_result r = kind == GltfErrorKind::kIo            ? ENL_ERROR_IO
+                       : kind == GltfErrorKind::kUnsupported ? ENL_ERROR_UNSUPPORTED
+                                                             : ENL_ERROR_INVALID_DATA;
+  return Fail(r, "%s: %s", fn, error.c_str());
+}
+
 }  // namespace
+
+enl_result CreateRig(enl_context* context, const enl_rig_desc* desc, enl_rig* out_rig,
+                     enl_mapping_error* out_error, const char* fn) {
+  ENL_TRY(CheckContext(context, fn));
+  ENL_TRY(CheckPointer(desc, "desc", fn));
+  ENL_TRY(CheckPointer(desc->path, "desc->path", fn));
+  ENL_TRY(CheckPointer(out_rig, "out_rig", fn));
+  if (out_error) *out_error = enl_mapping_error{};
+  if (desc->mapping_json && desc->mapping_path)
+    return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: give mapping_json or mapping_path, not both", fn);
+  try {
+    RigMappingDesc mapping;
+    const RigMappingDesc* use_mapping = nullptr;
+    MappingError mapping_error;
+    if (desc->mapping_json) {
+      const char* name = desc->mapping_name ? desc->mapping_name : "mapping";
+      if (!ParseRigMapping(desc->mapping_json, name, &mapping, &mapping_error)) {
+        CopyMappingError(mapping_error, out_error);
+        return Fail(ENL_ERROR_INVALID_DATA, "%s: %s", fn, FormatMappingError(mapping_error).c_str());
+      }
+      use_mapping = &mapping;
+    } else if (desc->mapping_path) {
+      bool io = false;
+      if (!LoadRigMappingFile(desc->mapping_path, &mapping, &mapping_error, &io)) {
+        CopyMappingError(mapping_error, out_error);
+        return Fail(io ? ENL_ERROR_IO : ENL_ERROR_INVALID_DATA, "%s: %s", fn,
+                    FormatMappingError(mapping_error).c_str());
+      }
+      use_mapping = &mapping;
+    }
+    animation::RigDesc rig;
+    std::string error;
+    animation::GltfErrorKind kind{};
+    if (!animation::LoadRigDescFromGltfFile(desc->path, &rig, &error, &kind))
+      return LoadError(kind, error, fn);
+    return AddRigEntry(context, std::move(rig), use_mapping, fn, out_rig, out_error);
+  } catch (const std::bad_alloc&) {
+    return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory loading '%s'", fn, desc->path);
+  } catch (const std::exception& e) {
+    return Fail(ENL_ERROR_INVALID_DATA, "%s: '%s': %s", fn, desc->path, e.what());
+  } catch (...) {
+    return Fail(ENL_ERROR_INVALID_DATA, "%s: '%s': unexpected failure", fn, desc->path);
+  }
+}
+
 }  // namespace enliven::bridge
 
 using enliven::bridge::CheckContext;
@@ -63,32 +136,21 @@ enl_result enl_rig_create_builtin(enl_context* context, enl_rig* out_rig) {
   ENL_TRY(CheckPointer(out_rig, "out_rig", fn));
   try {
     return enliven::bridge::AddRigEntry(context, enliven::animation::MakeDefaultCharacterDesc(),
-                                        fn, out_rig);
+                                        nullptr, fn, out_rig, nullptr);
   } catch (const std::bad_alloc&) {
     return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
   }
 }
 
 enl_result enl_rig_create_from_file(enl_context* context, const char* path, enl_rig* out_rig) {
-  constexpr const char* fn = "enl_rig_create_from_file";
-  ENL_TRY(CheckContext(context, fn));
-  ENL_TRY(CheckPointer(path, "path", fn));
-  ENL_TRY(CheckPointer(out_rig, "out_rig", fn));
-  try {
-    enliven::animation::RigDesc desc;
-    std::string error;
-    enliven::animation::GltfErrorKind kind{};
-    if (!enliven::animation::LoadRigDescFromGltfFile(path, &desc, &error, &kind)) {
-      using enliven::animation::GltfErrorKind;
-      const enl_result r = kind == GltfErrorKind::kIo            ? ENL_ERROR_IO
-                           : kind == GltfErrorKind::kUnsupported ? ENL_ERROR_UNSUPPORTED
-                                                                 : ENL_ERROR_INVALID_DATA;
-      return Fail(r, "%s: %s", fn, error.c_str());
-    }
-    return enliven::bridge::AddRigEntry(context, std::move(desc), fn, out_rig);
-  } catch (const std::bad_alloc&) {
-    return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory loading '%s'", fn, path);
-  }
+  enl_rig_desc desc{};
+  desc.path = path;
+  return enliven::bridge::CreateRig(context, &desc, out_rig, nullptr, "enl_rig_create_from_file");
+}
+
+enl_result enl_rig_create(enl_context* context, const enl_rig_desc* desc, enl_rig* out_rig,
+                          enl_mapping_error* out_error) {
+  return enliven::bridge::CreateRig(context, desc, out_rig, out_error, "enl_rig_create");
 }
 
 enl_result enl_rig_destroy(enl_context* context, enl_rig rig) {
@@ -111,6 +173,62 @@ enl_result enl_rig_get_counts(const enl_context* context, enl_rig rig, uint32_t*
     return Fail(ENL_ERROR_INVALID_HANDLE, "%s: rig handle 0x%08x is not alive", fn, rig.id);
   *out_morph_count = static_cast<uint32_t>((*entry)->rig.morph_names().size());
   *out_bone_count = static_cast<uint32_t>((*entry)->rig.bones().size());
+  return ENL_OK;
+}
+
+enl_result enl_rig_get_info(const enl_context* context, enl_rig rig, enl_rig_info* out_info) {
+  constexpr const char* fn = "enl_rig_get_info";
+  ENL_TRY(CheckContext(context, fn));
+  ENL_TRY(CheckPointer(out_info, "out_info", fn));
+  const auto* entry = context->FindRig(rig);
+  if (!entry)
+    return Fail(ENL_ERROR_INVALID_HANDLE, "%s: rig handle 0x%08x is not alive", fn, rig.id);
+  const auto& e = **entry;
+  enl_rig_info info{};
+  info.format = static_cast<int32_t>(e.rig.source().format);
+  info.facing_source = static_cast<int32_t>(e.facing.source);
+  for (int k = 0; k < 3; ++k) {
+    info.forward[k] = e.facing.forward[k];
+    info.up[k] = e.facing.up[k];
+  }
+  info.bone_count = static_cast<uint32_t>(e.rig.bones().size());
+  info.morph_count = static_cast<uint32_t>(e.rig.morph_names().size());
+  info.expression_count = static_cast<uint32_t>(e.rig.source().expressions.size());
+  info.binding_count = static_cast<uint32_t>(e.report.size());
+  *out_info = info;
+  return ENL_OK;
+}
+
+enl_result enl_rig_get_binding_entry(const enl_context* context, enl_rig rig, uint32_t index,
+                                     enl_binding_entry* out_entry) {
+  constexpr const char* fn = "enl_rig_get_binding_entry";
+  ENL_TRY(CheckContext(context, fn));
+  ENL_TRY(CheckPointer(out_entry, "out_entry", fn));
+  const auto* entry = context->FindRig(rig);
+  if (!entry)
+    return Fail(ENL_ERROR_INVALID_HANDLE, "%s: rig handle 0x%08x is not alive", fn, rig.id);
+  const auto& report = (*entry)->report;
+  if (index >= report.size())
+    return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: index %u is not below the entry count %zu", fn,
+                index, report.size());
+  const enliven::bridge::BindingReportEntry& r = report[index];
+  out_entry->kind = static_cast<int32_t>(r.kind);
+  out_entry->channel = r.channel.c_str();
+  out_entry->bound_to = r.bound_to.c_str();
+  out_entry->source = r.source.c_str();
+  out_entry->note = r.note.c_str();
+  return ENL_OK;
+}
+
+enl_result enl_rig_get_binding_report(const enl_context* context, enl_rig rig,
+                                      const char** out_text) {
+  constexpr const char* fn = "enl_rig_get_binding_report";
+  ENL_TRY(CheckContext(context, fn));
+  ENL_TRY(CheckPointer(out_text, "out_text", fn));
+  const auto* entry = context->FindRig(rig);
+  if (!entry)
+    return Fail(ENL_ERROR_INVALID_HANDLE, "%s: rig handle 0x%08x is not alive", fn, rig.id);
+  *out_text = (*entry)->report_text.c_str();
   return ENL_OK;
 }
 

@@ -108,7 +108,7 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   PoseBuffers pose(hooks_);
   const RigEntry& rig = *setup.rig;
   pose.rig = setup.rig;
-  pose.weights.assign(rig.rig.morph_names().size() + 1, 0.0f);
+  pose.weights.assign(rig.rig.morph_names().size() + animation::kMorphChannelCount + 1, 0.0f);
   pose.offsets.assign(rig.driven_bones.size() + 1, animation::Transform{});
   pose.inputs.assign(rig.driven_bones.size() + 1, animation::Transform{});
   pose.has_input.assign(rig.driven_bones.size() + 1, 0);
@@ -234,6 +234,10 @@ bool CharacterPool::Update(uint32_t first, uint32_t count, float dt) {
   }
   // 5. Channel expressions, after every controller.
   if (!expression_sets_.empty()) RunExpressions(first, count, static_cast<uint32_t>(update_slot));
+  // 6. The rig's own expressions and morphs, from the finished face (rigs without ARKit
+  //    targets: VRM presets, mapped emotions).
+  for (uint32_t i = first; i < first + count; ++i)
+    if (!pose_[i].rig->retarget.empty()) RunRetarget(i);
   busy_updates_.fetch_and(~(1u << update_slot), std::memory_order_release);
   return true;
 }
@@ -313,6 +317,31 @@ void CharacterPool::WriteFace(uint32_t i) {
   gaze_.WriteMorphs(i, rig.gaze, po, w);
 }
 
+void CharacterPool::RunRetarget(uint32_t i) {
+  const RigEntry& rig = *pose_[i].rig;
+  float* w = weights_[i];
+  float src[kSourceCount];
+  for (int c = 0; c < animation::kMorphChannelCount; ++c) src[kSourceChannel + c] = w[rig.face_index[c]];
+  const mood::AffectState& a = mood_.state(i);
+  for (int e = 0; e < mood::kEmotionCount; ++e) src[kSourceEmotion + e] = a.emotion[e];
+  src[kSourceFatigue] = a.fatigue;
+  src[kSourcePain] = a.pain;
+  src[kSourcePleasure] = a.effective_pleasure;
+  src[kSourceArousal] = a.effective_arousal;
+  src[kSourceDominance] = a.effective_dominance;
+  const GazeFrame& g = gaze_.frame(i);
+  constexpr float kToDeg = 57.29577951308232f;
+  src[kSourceGazeYawDeg] = 0.5f * (g.eye_yaw[0] + g.eye_yaw[1]) * kToDeg;
+  src[kSourceGazePitchDeg] = 0.5f * (g.eye_pitch[0] + g.eye_pitch[1]) * kToDeg;
+  const float left = src[kSourceChannel + static_cast<int>(animation::MorphChannel::kEyeBlinkLeft)];
+  const float right = src[kSourceChannel + static_cast<int>(animation::MorphChannel::kEyeBlinkRight)];
+  const float both = std::min(left, right);
+  src[kSourceBlink] = both;
+  src[kSourceBlinkLeftOnly] = left - both;
+  src[kSourceBlinkRightOnly] = right - both;
+  rig.retarget.Run(src, w);
+}
+
 }  // namespace enliven::bridge
 
 namespace enliven::bridge {
@@ -333,10 +362,8 @@ float ReadChannel(const PoseBuffers& pose, const animation::BreathingOutput& bre
     const animation::Transform& t = pose.has_input[slot] ? pose.inputs[slot] : pose.offsets[slot];
     return ReadBoneComponent(t, component);
   }
-  if (id < kStateChannelBase) {
-    const int32_t bound = rig.binding.morph[static_cast<size_t>(id - kMorphChannelBase)];
-    return bound >= 0 ? pose.weights[static_cast<size_t>(bound)] : 0.0f;
-  }
+  if (id < kStateChannelBase)  // a channel the rig lacks reads its own slot
+    return pose.weights[static_cast<size_t>(rig.face_index[static_cast<size_t>(id - kMorphChannelBase)])];
   switch (static_cast<StateChannel>(id - kStateChannelBase)) {
     case StateChannel::kTime: return static_cast<float>(time);
     case StateChannel::kBreathRate: return breathing.rate_per_min;
@@ -357,8 +384,8 @@ void WriteChannel(PoseBuffers& pose, int32_t id, float value) {
     WriteBoneComponent(pose.offsets[slot], static_cast<BoneComponent>(id % kBoneComponentCount),
                        value);
   } else if (id < kStateChannelBase) {
-    const int32_t bound = rig.binding.morph[static_cast<size_t>(id - kMorphChannelBase)];
-    if (bound >= 0) pose.weights[static_cast<size_t>(bound)] = std::clamp(value, 0.0f, 1.0f);
+    const int32_t slot = rig.face_index[static_cast<size_t>(id - kMorphChannelBase)];
+    pose.weights[static_cast<size_t>(slot)] = std::clamp(value, 0.0f, 1.0f);
   }
 }
 

@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "body_pose.h"
@@ -23,10 +24,12 @@
 #include "enliven/animation/idle_noise.h"
 #include "enliven/animation/rig.h"
 #include "enliven/mood/ai_state.h"
+#include "face_retarget.h"
 #include "gaze_binding.h"
 #include "gaze_stage.h"
-#include "mood_stage.h"
 #include "hook_allocator.h"
+#include "mood_stage.h"
+#include "rig_mapping.h"
 
 namespace enliven::bridge {
 
@@ -38,9 +41,16 @@ struct RigEntry {
   std::vector<int32_t> driven_bones;  ///< Rig bone indices the pose carries, in role order.
   BodyBinding body;
   GazeBinding gaze;
-  /// Weight index per MorphChannel: the rig's morph, or the scratch slot after the last
-  /// weight when the rig lacks it, so the face write needs no branch.
+  /// Weight index per MorphChannel: the rig's morph, or, when the rig lacks it, the
+  /// channel's own slot after the rig's weights (morph count + channel), so the face
+  /// write needs no branch and the retarget and expressions can still read the value.
   std::array<int32_t, animation::kMorphChannelCount> face_index{};
+  /// Drives the rig's own expressions and morphs (VRM presets, mapped emotions); empty
+  /// for rigs with ARKit targets and no mapping.
+  FaceRetarget retarget;
+  /// What bound to what, for enl_rig_get_binding_* and the command line.
+  std::vector<BindingReportEntry> report;
+  std::string report_text;  ///< FormatBindingReport of the above.
 };
 
 /// A character's output buffers, allocated once at creation.
@@ -49,7 +59,9 @@ struct PoseBuffers {
   using Vec = std::vector<T, HookAllocator<T>>;
 
   std::shared_ptr<const RigEntry> rig;
-  Vec<float> weights;                 ///< morph count + 1 scratch slot.
+  /// The rig's morph weights, then one slot per face channel the rig lacks (RigEntry::
+  /// face_index), then one scratch slot.
+  Vec<float> weights;
   Vec<animation::Transform> offsets;  ///< Per driven bone + 1 scratch slot.
   /// Bone poses the engine fed in (as offsets from rest), per driven bone; expressions
   /// read them instead of Enliven's own where `has_input` is set.
@@ -61,7 +73,9 @@ struct PoseBuffers {
         offsets(HookAllocator<animation::Transform>(h)),
         inputs(HookAllocator<animation::Transform>(h)),
         has_input(HookAllocator<uint8_t>(h)) {}
-  uint32_t morph_count() const { return static_cast<uint32_t>(weights.size() - 1); }
+  uint32_t morph_count() const {
+    return static_cast<uint32_t>(weights.size()) - 1u - animation::kMorphChannelCount;
+  }
   uint32_t bone_count() const { return static_cast<uint32_t>(offsets.size() - 1); }
 };
 
@@ -143,6 +157,7 @@ class CharacterPool {
   void RunExpressions(uint32_t first, uint32_t count, uint32_t update_slot);
   void ApplyProfileDrives(uint32_t first, uint32_t count);
   void WriteFace(uint32_t i);
+  void RunRetarget(uint32_t i);
   uint32_t ExpressionSlotOf(uint32_t id) const;
 
   const Hooks* hooks_;

@@ -123,11 +123,13 @@ GazeBinding MakeGazeBinding(const animation::Rig& rig, const animation::RigBindi
   g.eye_mid = 0.5f * (g.eye[0] + g.eye[1]);
   g.ipd = glm::length(g.eye[0] - g.eye[1]);
 
-  const auto scratch = static_cast<int32_t>(rig.morph_names().size());
+  // A morph the rig lacks is written to the channel's own slot after the rig's weights
+  // (character_pool.h's face_index), where a retarget can still read it.
+  const auto morph_count = static_cast<int32_t>(rig.morph_names().size());
   g.has_eye_morphs = 1;
   for (int m = 0; m < kGazeMorphCount; ++m) {
     const int32_t b = binding.morph[static_cast<int>(kMorphs[m])];
-    g.morph[m] = b >= 0 ? b : scratch;
+    g.morph[m] = b >= 0 ? b : morph_count + static_cast<int32_t>(kMorphs[m]);
     if (m < kEyeWideLeft && b < 0) g.has_eye_morphs = 0;
   }
   return g;

@@ -71,7 +71,7 @@ struct GazeBinding {
   std::array<glm::vec3, 2> eye{};
   glm::vec3 eye_mid{0.0f};
   float ipd = 0.0f;  ///< Distance between the eye centres, P units.
-  /// Weight index per GazeMorph (the morph count, a scratch slot, when unbound).
+  /// Weight index per GazeMorph (the channel's own slot after the rig's weights when unbound).
   std::array<int32_t, kGazeMorphCount> morph{};
   uint8_t has_eye_bones = 0;   ///< Both eyes bound as bones.
   uint8_t has_eye_morphs = 0;  ///< All eight eyeLook morphs exist.

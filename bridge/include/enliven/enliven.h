@@ -164,6 +164,82 @@ ENL_API enl_result enl_rig_destroy(enl_context* context, enl_rig rig);
 ENL_API enl_result enl_rig_get_counts(const enl_context* context, enl_rig rig,
                                       uint32_t* out_morph_count, uint32_t* out_bone_count);
 
+/** Where a mapping was refused; the full message ("file:line:column: key: message") is in
+ * enl_last_error(). */
+typedef struct enl_mapping_error {
+  int32_t line;    /**< 1-based; 0 when the text was not the problem (e.g. unreadable). */
+  int32_t column;  /**< 1-based, in bytes; 0 when unknown. */
+  char key[192];   /**< JSON pointer of the entry, e.g. "/outputs/Angry/from"; truncated to
+                        fit, always NUL-terminated. */
+} enl_mapping_error;
+
+/** A rig from a file, with an optional mapping (docs/bring_your_own_character.md): custom
+ * bone and morph names, the facing, and which emotions and channels drive the rig's own
+ * morphs and expressions. Zero fields mean none. */
+typedef struct enl_rig_desc {
+  const char* path;          /**< Required: the .gltf, .glb or .vrm file (UTF-8). */
+  const char* mapping_json;  /**< A mapping as JSON text, or NULL. */
+  const char* mapping_path;  /**< A mapping file, or NULL. Not both. */
+  const char* mapping_name;  /**< How errors name mapping_json; NULL: "mapping". */
+} enl_rig_desc;
+
+/** Loads a rig like enl_rig_create_from_file(), binding it with the mapping if one is
+ * given. A mapping whose names the rig lacks is refused (nothing is created).
+ * @param out_error NULL or where to write the mapping error's position.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_IO (model or mapping file),
+ *   ENL_ERROR_INVALID_DATA (model or mapping), ENL_ERROR_UNSUPPORTED, ENL_ERROR_CAPACITY,
+ *   ENL_ERROR_OUT_OF_MEMORY. */
+ENL_API enl_result enl_rig_create(enl_context* context, const enl_rig_desc* desc,
+                                  enl_rig* out_rig, enl_mapping_error* out_error);
+
+/** What a rig is, as loaded and bound. */
+typedef struct enl_rig_info {
+  int32_t format;         /**< 0 built in code, 1 glTF 2.0, 2 VRM 0.x, 3 VRM 1.0. */
+  int32_t facing_source;  /**< 0 default (+Z), 1 VRM rule, 2 skeleton geometry, 3 mapping. */
+  float forward[3];       /**< Model-space facing found (each character starts with it;
+                               enl_character_set_facing overrides). */
+  float up[3];
+  uint32_t bone_count;
+  uint32_t morph_count;
+  uint32_t expression_count; /**< The file's expressions (VRM presets and custom). */
+  uint32_t binding_count;    /**< Entries of the binding report. */
+} enl_rig_info;
+
+ENL_API enl_result enl_rig_get_info(const enl_context* context, enl_rig rig,
+                                    enl_rig_info* out_info);
+
+/** Kinds of binding report entries (enl_binding_entry.kind). */
+typedef enum enl_binding_kind {
+  ENL_BINDING_BONE = 0,       /**< A bone role (channel: "head", "leftIndexProximal"...). */
+  ENL_BINDING_FACE = 1,       /**< An ARKit face channel ("eyeBlinkLeft"...). */
+  ENL_BINDING_EXPRESSION = 2, /**< A rig expression or morph Enliven drives, or cannot. */
+  ENL_BINDING_GAZE = 3,       /**< How the eyes are shown (eye bones, eyeLook morphs, VRM
+                                   lookAt expressions, or nothing). */
+  ENL_BINDING_FACING = 4,     /**< The facing found and how. */
+  ENL_BINDING_SCALE = 5,      /**< The rig's height and armature scale. */
+  ENL_BINDING_NOTE = 6        /**< What the importer or mapping wants a user to know. */
+} enl_binding_kind;
+
+/** One entry of a rig's binding report. Strings live as long as the rig; "" when empty. */
+typedef struct enl_binding_entry {
+  int32_t kind;          /**< An enl_binding_kind. */
+  const char* channel;   /**< Enliven's role or channel, or what is driven. */
+  const char* bound_to;  /**< The rig's bone, morph or source; "" when missing. */
+  const char* source;    /**< How it was found: "exact name", "VRM humanoid", "name",
+                              "hierarchy", "mapping", "VRM preset", ... */
+  const char* note;      /**< When something is missing, what Enliven does instead
+                              (e.g. "no eye bones: gaze uses eyeLook* morphs"). */
+} enl_binding_entry;
+
+/** Entry `index` (0 .. enl_rig_info.binding_count - 1) of the rig's binding report. */
+ENL_API enl_result enl_rig_get_binding_entry(const enl_context* context, enl_rig rig,
+                                             uint32_t index, enl_binding_entry* out_entry);
+
+/** The binding report as text, one line per entry (what `enliven inspect` prints). The
+ * string lives as long as the rig. */
+ENL_API enl_result enl_rig_get_binding_report(const enl_context* context, enl_rig rig,
+                                              const char** out_text);
+
 /* ---- Characters ------------------------------------------------------------------- */
 
 /** A character handle, valid within the context that made it. */
