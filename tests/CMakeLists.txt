@@ -49,6 +49,8 @@ enliven_test_binary(animation_tests animation enliven_animation)
 target_include_directories(animation_tests PRIVATE ${PROJECT_SOURCE_DIR}/animation/src)
 enliven_test_binary(mood_tests mood enliven_mood)
 enliven_test_binary(bridge_tests bridge enliven)
+# Jobs of the character runtime tested on their own (the face retarget's VRM rules).
+target_include_directories(bridge_tests PRIVATE ${PROJECT_SOURCE_DIR}/bridge/src)
 
 add_subdirectory(c_api)
 

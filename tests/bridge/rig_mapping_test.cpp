@@ -1,0 +1,288 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+// Mapping files, the binding report and the face retarget, through the C API (and the
+// retarget's VRM rules on their own).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "enliven/enliven.h"
+#include "face_retarget.h"
+#include "support/assets.h"
+
+namespace enliven::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+class MappedRig {
+ public:
+  MappedRig() { EXPECT_EQ(enl_context_create(nullptr, &context_), ENL_OK); }
+  ~MappedRig() { enl_context_destroy(context_); }
+  MappedRig(const MappedRig&) = delete;
+  MappedRig& operator=(const MappedRig&) = delete;
+
+  enl_result Load(const fs::path& model, const char* mapping_json, enl_mapping_error* error = nullptr,
+                  const char* mapping_path = nullptr) {
+    const std::string path = model.string();
+    enl_rig_desc desc{};
+    desc.path = path.c_str();
+    desc.mapping_json = mapping_json;
+    desc.mapping_path = mapping_path;
+    desc.mapping_name = "test_mapping.json";
+    return enl_rig_create(context_, &desc, &rig_, error);
+  }
+
+  enl_character Character() {
+    enl_character_desc desc{};
+    desc.rig = rig_;
+    desc.seed = 3;
+    enl_character c{};
+    EXPECT_EQ(enl_character_create(context_, &desc, &c), ENL_OK) << enl_last_error();
+    return c;
+  }
+
+  float Weight(enl_character c, const char* morph) const {
+    uint32_t n = 0;
+    enl_character_get_morph_count(context_, c, &n);
+    std::vector<float> w(n);
+    enl_character_get_morph_weights(context_, c, w.data(), n);
+    for (uint32_t i = 0; i < n; ++i) {
+      const char* name = nullptr;
+      enl_character_get_morph_name(context_, c, i, &name);
+      if (std::strcmp(name, morph) == 0) return w[i];
+    }
+    ADD_FAILURE() << "no morph " << morph;
+    return -1.0f;
+  }
+
+  /// The report entry of `kind` for `channel`, or an entry with kind -1.
+  enl_binding_entry Entry(int32_t kind, const std::string& channel) const {
+    enl_rig_info info{};
+    enl_rig_get_info(context_, rig_, &info);
+    for (uint32_t i = 0; i < info.binding_count; ++i) {
+      enl_binding_entry e{};
+      enl_rig_get_binding_entry(context_, rig_, i, &e);
+      if (e.kind == kind && channel == e.channel) return e;
+    }
+    enl_binding_entry none{};
+    none.kind = -1;
+    return none;
+  }
+
+  enl_context* context() const { return context_; }
+  enl_rig rig() const { return rig_; }
+
+ private:
+  enl_context* context_ = nullptr;
+  enl_rig rig_{};
+};
+
+void Simulate(enl_context* context, float seconds) {
+  for (int f = 0; f < static_cast<int>(seconds * 60.0f); ++f) enl_context_update(context, 1.0f / 60.0f);
+}
+
+TEST(RigMapping, RobotExpressiveShowsAngerOnItsOwnAngryTargetWithoutAMapping) {
+  ENLIVEN_ASSETS(dir);
+  MappedRig r;
+  ASSERT_EQ(r.Load(Asset(dir, "RobotExpressive/RobotExpressive.glb"), nullptr), ENL_OK) << enl_last_error();
+  const enl_character c = r.Character();
+  Simulate(r.context(), 1.0f);
+  EXPECT_LT(r.Weight(c, "Angry"), 0.01f);
+  ASSERT_EQ(enl_character_set_emotion(r.context(), c, ENL_EMOTION_ANGER, 1.0f), ENL_OK);
+  Simulate(r.context(), 2.0f);
+  EXPECT_GT(r.Weight(c, "Angry"), 0.9f);
+  EXPECT_LT(r.Weight(c, "Sad"), 0.01f);
+  const enl_binding_entry e = r.Entry(ENL_BINDING_EXPRESSION, "morph Angry");
+  ASSERT_EQ(e.kind, ENL_BINDING_EXPRESSION);
+  EXPECT_STREQ(e.bound_to, "anger");
+  EXPECT_STREQ(e.source, "morph name");
+}
+
+TEST(RigMapping, AMappingDrivesARigMorphWithWeightsAndCurves) {
+  ENLIVEN_ASSETS(dir);
+  MappedRig r;
+  const char* mapping = R"({
+    // joy shows, halved, on the robot's Sad target; Surprised follows fear through a curve
+    "outputs": {
+      "Sad": {"from": "joy", "weight": 0.5},
+      "Surprised": {"from": [{"input": "fear", "curve": [[0, 0], [0.5, 1]]}]}
+    }
+  })";
+  ASSERT_EQ(r.Load(Asset(dir, "RobotExpressive/RobotExpressive.glb"), mapping), ENL_OK) << enl_last_error();
+  const enl_character c = r.Character();
+  ASSERT_EQ(enl_character_set_emotion(r.context(), c, ENL_EMOTION_JOY, 1.0f), ENL_OK);
+  ASSERT_EQ(enl_character_set_emotion(r.context(), c, ENL_EMOTION_FEAR, 0.5f), ENL_OK);
+  Simulate(r.context(), 2.0f);
+  EXPECT_NEAR(r.Weight(c, "Sad"), 0.5f, 0.02f);
+  EXPECT_GT(r.Weight(c, "Surprised"), 0.95f);
+  // Angry is still driven automatically (the mapping did not name it), and stays at 0.
+  EXPECT_LT(r.Weight(c, "Angry"), 0.01f);
+  EXPECT_STREQ(r.Entry(ENL_BINDING_EXPRESSION, "morph Sad").source, "mapping");
+}
+
+TEST(RigMapping, BonesAndFacingFromTheMappingWin) {
+  ENLIVEN_ASSETS(dir);
+  MappedRig r;
+  const char* mapping = R"({"bones": {"head": "Neck", "neck": null}, "facing": "-z"})";
+  ASSERT_EQ(r.Load(Asset(dir, "RobotExpressive/RobotExpressive.glb"), mapping), ENL_OK) << enl_last_error();
+  const enl_binding_entry head = r.Entry(ENL_BINDING_BONE, "head");
+  EXPECT_STREQ(head.bound_to, "Neck");
+  EXPECT_STREQ(head.source, "mapping");
+  EXPECT_STREQ(r.Entry(ENL_BINDING_BONE, "neck").bound_to, "");
+  enl_rig_info info{};
+  ASSERT_EQ(enl_rig_get_info(r.context(), r.rig(), &info), ENL_OK);
+  EXPECT_EQ(info.facing_source, 3);
+  EXPECT_FLOAT_EQ(info.forward[2], -1.0f);
+  const char* text = nullptr;
+  ASSERT_EQ(enl_rig_get_binding_report(r.context(), r.rig(), &text), ENL_OK);
+  EXPECT_NE(std::strstr(text, "bone head <- Neck [mapping]"), nullptr) << text;
+}
+
+struct BadMapping {
+  const char* json;
+  int line, column;
+  const char* key;
+  const char* says;
+};
+
+TEST(RigMapping, BadMappingsAreRefusedWithTheirPosition) {
+  ENLIVEN_ASSETS(dir);
+  const BadMapping cases[] = {
+      {"{\n  \"bones\": {\"head\": \"NoSuchBone\"}\n}", 2, 13, "/bones/head", "no bone named"},
+      {"{\n  \"bones\": {\"heda\": \"Head\"}\n}", 2, 13, "/bones/heda", "unknown role"},
+      {"{\"morphs\": {\"eyeBlinkLeft\": \"Nope\"}}", 1, 13, "/morphs/eyeBlinkLeft", "no morph target"},
+      {"{\n\"outputs\": {\n  \"Angry\": {\"from\": \"angr\"}\n}}", 3, 13, "/outputs/Angry/from",
+       "unknown input"},
+      {"{\"outputs\": {\"Missing\": \"joy\"}}", 1, 14, "/outputs/Missing", "no morph target or expression"},
+      {"{\"outputs\": {\"Sad\": {\"from\": \"joy\", \"curve\": [[1, 0], [0, 1]]}}}", 1, 55,
+       "/outputs/Sad/curve/1", "bad curve"},
+      {"{\"facing\": \"up\"}", 1, 2, "/facing", "facing is"},
+      {"{\"bones\": [1, 2]}", 1, 2, "/bones", "expected an object"},
+      {"{\"bonez\": {}}", 1, 2, "/bonez", "unknown key"},
+      {"{\"bones\": {\"head\": \"Head\",}}", 1, 27, "/bones", "syntax error"},
+  };
+  for (const BadMapping& c : cases) {
+    MappedRig r;
+    enl_mapping_error error{};
+    EXPECT_EQ(r.Load(Asset(dir, "RobotExpressive/RobotExpressive.glb"), c.json, &error),
+              ENL_ERROR_INVALID_DATA)
+        << c.json;
+    EXPECT_EQ(error.line, c.line) << c.json << "\n" << enl_last_error();
+    EXPECT_EQ(error.column, c.column) << c.json << "\n" << enl_last_error();
+    EXPECT_STREQ(error.key, c.key) << c.json;
+    EXPECT_NE(std::strstr(enl_last_error(), c.says), nullptr) << enl_last_error();
+    EXPECT_NE(std::strstr(enl_last_error(), "test_mapping.json"), nullptr) << enl_last_error();
+  }
+}
+
+TEST(RigMapping, MappingFilesAreReadAndBadPathsAreIoErrors) {
+  ENLIVEN_ASSETS(dir);
+  const fs::path out = fs::path(ENLIVEN_TEST_OUTPUT_DIR) / "rig_mapping_test.json";
+  std::ofstream(out) << R"({"outputs": {"Sad": "joy"}})";
+  MappedRig r;
+  ASSERT_EQ(r.Load(Asset(dir, "RobotExpressive/RobotExpressive.glb"), nullptr, nullptr, out.string().c_str()),
+            ENL_OK)
+      << enl_last_error();
+  EXPECT_STREQ(r.Entry(ENL_BINDING_EXPRESSION, "morph Sad").bound_to, "joy");
+  MappedRig d;
+  EXPECT_EQ(d.Load(Asset(dir, "RobotExpressive/RobotExpressive.glb"), nullptr, nullptr, ENLIVEN_TEST_OUTPUT_DIR),
+            ENL_ERROR_IO);
+  EXPECT_NE(std::strstr(enl_last_error(), "is a directory"), nullptr) << enl_last_error();
+  MappedRig both;
+  EXPECT_EQ(both.Load(Asset(dir, "RobotExpressive/RobotExpressive.glb"), "{}", nullptr, out.string().c_str()),
+            ENL_ERROR_INVALID_ARGUMENT);
+}
+
+TEST(RigMapping, AModelPathThatIsADirectoryIsAnIoError) {
+  MappedRig r;
+  EXPECT_EQ(r.Load(ENLIVEN_TEST_OUTPUT_DIR, nullptr), ENL_ERROR_IO);
+  enl_rig rig{};
+  enl_context* context = nullptr;
+  ASSERT_EQ(enl_context_create(nullptr, &context), ENL_OK);
+  EXPECT_EQ(enl_rig_create_from_file(context, ENLIVEN_TEST_OUTPUT_DIR, &rig), ENL_ERROR_IO);
+  enl_context_destroy(context);
+}
+
+TEST(RigMapping, BuiltInRigReportsEveryRoleItBinds) {
+  enl_context* context = nullptr;
+  ASSERT_EQ(enl_context_create(nullptr, &context), ENL_OK);
+  enl_rig rig{};
+  ASSERT_EQ(enl_rig_create_builtin(context, &rig), ENL_OK);
+  enl_rig_info info{};
+  ASSERT_EQ(enl_rig_get_info(context, rig, &info), ENL_OK);
+  int faces = 0, bones = 0;
+  for (uint32_t i = 0; i < info.binding_count; ++i) {
+    enl_binding_entry e{};
+    ASSERT_EQ(enl_rig_get_binding_entry(context, rig, i, &e), ENL_OK);
+    faces += e.kind == ENL_BINDING_FACE && *e.bound_to;
+    bones += e.kind == ENL_BINDING_BONE && *e.bound_to;
+  }
+  EXPECT_EQ(faces, 52);
+  EXPECT_GE(bones, 30);
+  enl_binding_entry e{};
+  EXPECT_EQ(enl_rig_get_binding_entry(context, rig, info.binding_count, &e), ENL_ERROR_INVALID_ARGUMENT);
+  enl_context_destroy(context);
+}
+
+// ---- The retarget's VRM rules, on a hand-made table --------------------------------------
+
+bridge::FaceRetarget TwoExpressions(uint8_t happy_override_blink, bool blink_binary) {
+  using bridge::FaceRetarget;
+  FaceRetarget r;
+  // Expression 0 "blink" moves morph 0; expression 1 "happy" moves morph 1 and overrides
+  // the blink group.
+  r.binds = {{0, 1.0f}, {1, 0.8f}};
+  FaceRetarget::Expression blink;
+  blink.first_bind = 0;
+  blink.bind_count = 1;
+  blink.binary = blink_binary ? 1 : 0;
+  blink.group = bridge::ExpressionGroup::kBlink;
+  FaceRetarget::Expression happy;
+  happy.first_bind = 1;
+  happy.bind_count = 1;
+  happy.override_blink = happy_override_blink;
+  r.expressions = {blink, happy};
+  r.terms = {{bridge::kSourceBlink, -1, 1.0f}, {static_cast<uint16_t>(bridge::kSourceEmotion), -1, 1.0f}};
+  FaceRetarget::Output o0;
+  o0.target = 0;
+  o0.to_expression = 1;
+  o0.first_term = 0;
+  o0.term_count = 1;
+  FaceRetarget::Output o1 = o0;
+  o1.target = 1;
+  o1.first_term = 1;
+  r.outputs = {o0, o1};
+  r.reset_morphs = {0, 1};
+  return r;
+}
+
+TEST(FaceRetarget, ExpressionsMoveTheirBindsAndFollowVrmOverrides) {
+  float src[bridge::kSourceCount] = {};
+  float w[2] = {0.7f, 0.7f};  // stale values from the last frame are reset
+  src[bridge::kSourceBlink] = 0.6f;
+  src[bridge::kSourceEmotion] = 0.5f;  // joy
+  TwoExpressions(0, false).Run(src, w);
+  EXPECT_FLOAT_EQ(w[0], 0.6f);
+  EXPECT_FLOAT_EQ(w[1], 0.4f);  // 0.5 x bind weight 0.8
+  TwoExpressions(2, false).Run(src, w);  // blend: blink x (1 - 0.5)
+  EXPECT_FLOAT_EQ(w[0], 0.3f);
+  TwoExpressions(1, false).Run(src, w);  // block
+  EXPECT_FLOAT_EQ(w[0], 0.0f);
+  TwoExpressions(0, true).Run(src, w);  // isBinary: 0.6 snaps to 1
+  EXPECT_FLOAT_EQ(w[0], 1.0f);
+  src[bridge::kSourceBlink] = 0.4f;
+  TwoExpressions(0, true).Run(src, w);
+  EXPECT_FLOAT_EQ(w[0], 0.0f);
+  src[bridge::kSourceEmotion] = 0.0f;  // happy inactive: its block does not apply
+  src[bridge::kSourceBlink] = 0.6f;
+  TwoExpressions(1, false).Run(src, w);
+  EXPECT_FLOAT_EQ(w[0], 0.6f);
+}
+
+}  // namespace
+}  // namespace enliven::test
