@@ -59,30 +59,32 @@ const char* enl_result_string(enl_result result) {
 }
 
 enl_result enl_context_create(const enl_context_desc* desc, enl_context** out_context) {
-  constexpr const char* fn = "enl_context_create";
-  ENL_TRY(CheckPointer(out_context, "out_context", fn));
-  enl_context_desc d{};
-  if (desc) d = *desc;
-  if ((d.allocator.alloc == nullptr) != (d.allocator.free == nullptr))
-    return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: set both allocator functions or neither", fn);
-  if (d.max_characters == 0) d.max_characters = 1024;
-  if (d.max_rigs == 0) d.max_rigs = 64;
-  if (d.max_characters > CharacterPool::kMaxCapacity)
-    return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: max_characters %u is over %u", fn,
-                d.max_characters, CharacterPool::kMaxCapacity);
-  if (d.max_rigs > 65535)
-    return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: max_rigs %u is over 65535", fn, d.max_rigs);
-  const Hooks hooks{d.allocator};
-  void* memory = hooks.Alloc(sizeof(enl_context));
-  if (!memory) return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: allocator returned NULL", fn);
-  try {
-    *out_context = new (memory) enl_context(d, d.max_characters);
-  } catch (const std::bad_alloc&) {
-    hooks.Free(memory);
-    return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory reserving %u characters", fn,
-                d.max_characters);
-  }
-  return ENL_OK;
+  return enliven::bridge::Guarded("enl_context_create", [&]() -> enl_result {
+    constexpr const char* fn = "enl_context_create";
+    ENL_TRY(CheckPointer(out_context, "out_context", fn));
+    enl_context_desc d{};
+    if (desc) d = *desc;
+    if ((d.allocator.alloc == nullptr) != (d.allocator.free == nullptr))
+      return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: set both allocator functions or neither", fn);
+    if (d.max_characters == 0) d.max_characters = 1024;
+    if (d.max_rigs == 0) d.max_rigs = 64;
+    if (d.max_characters > CharacterPool::kMaxCapacity)
+      return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: max_characters %u is over %u", fn,
+                  d.max_characters, CharacterPool::kMaxCapacity);
+    if (d.max_rigs > 65535)
+      return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: max_rigs %u is over 65535", fn, d.max_rigs);
+    const Hooks hooks{d.allocator};
+    void* memory = hooks.Alloc(sizeof(enl_context));
+    if (!memory) return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: allocator returned NULL", fn);
+    try {
+      *out_context = new (memory) enl_context(d, d.max_characters);
+    } catch (const std::bad_alloc&) {
+      hooks.Free(memory);
+      return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory reserving %u characters", fn,
+                  d.max_characters);
+    }
+    return ENL_OK;
+  });
 }
 
 void enl_context_destroy(enl_context* context) {
@@ -93,35 +95,41 @@ void enl_context_destroy(enl_context* context) {
 }
 
 enl_result enl_context_get_character_count(const enl_context* context, uint32_t* out_count) {
-  constexpr const char* fn = "enl_context_get_character_count";
-  ENL_TRY(CheckContext(context, fn));
-  ENL_TRY(CheckPointer(out_count, "out_count", fn));
-  *out_count = context->characters.size();
-  return ENL_OK;
+  return enliven::bridge::Guarded("enl_context_get_character_count", [&]() -> enl_result {
+    constexpr const char* fn = "enl_context_get_character_count";
+    ENL_TRY(CheckContext(context, fn));
+    ENL_TRY(CheckPointer(out_count, "out_count", fn));
+    *out_count = context->characters.size();
+    return ENL_OK;
+  });
 }
 
 enl_result enl_context_update(enl_context* context, float dt) {
-  constexpr const char* fn = "enl_context_update";
-  ENL_TRY(CheckContext(context, fn));
-  ENL_TRY(CheckDt(dt, fn));
-  if (!context->characters.Update(0, context->characters.size(), dt))
-    return Fail(ENL_ERROR_CAPACITY, "%s: too many updates of this context run at once", fn);
-  return ENL_OK;
+  return enliven::bridge::Guarded("enl_context_update", [&]() -> enl_result {
+    constexpr const char* fn = "enl_context_update";
+    ENL_TRY(CheckContext(context, fn));
+    ENL_TRY(CheckDt(dt, fn));
+    if (!context->characters.Update(0, context->characters.size(), dt))
+      return Fail(ENL_ERROR_CAPACITY, "%s: too many updates of this context run at once", fn);
+    return ENL_OK;
+  });
 }
 
 enl_result enl_context_update_range(enl_context* context, uint32_t first, uint32_t count,
                                     float dt) {
-  constexpr const char* fn = "enl_context_update_range";
-  ENL_TRY(CheckContext(context, fn));
-  ENL_TRY(CheckDt(dt, fn));
-  const uint32_t size = context->characters.size();
-  if (first > size || count > size - first)
-    return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: range [%u, %u + %u) is past the %u characters",
-                fn, first, first, count, size);
-  if (!context->characters.Update(first, count, dt))
-    return Fail(ENL_ERROR_CAPACITY, "%s: more than %u updates of this context run at once", fn,
-                CharacterPool::kMaxConcurrentUpdates);
-  return ENL_OK;
+  return enliven::bridge::Guarded("enl_context_update_range", [&]() -> enl_result {
+    constexpr const char* fn = "enl_context_update_range";
+    ENL_TRY(CheckContext(context, fn));
+    ENL_TRY(CheckDt(dt, fn));
+    const uint32_t size = context->characters.size();
+    if (first > size || count > size - first)
+      return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: range [%u, %u + %u) is past the %u characters",
+                  fn, first, first, count, size);
+    if (!context->characters.Update(first, count, dt))
+      return Fail(ENL_ERROR_CAPACITY, "%s: more than %u updates of this context run at once", fn,
+                  CharacterPool::kMaxConcurrentUpdates);
+    return ENL_OK;
+  });
 }
 
 }  // extern "C"

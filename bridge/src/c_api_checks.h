@@ -6,6 +6,8 @@
 // with the last-error message already set, naming the function.
 
 #include <cmath>
+#include <exception>
+#include <new>
 
 #include "context.h"
 #include "last_error.h"
@@ -58,3 +60,24 @@ inline enl_result ResolveCharacter(const enl_context* context, enl_character c, 
     if (const enl_result r_ = (expr); r_ != ENL_OK) \
       return r_;                                  \
   } while (0)
+
+namespace enliven::bridge {
+
+/// Runs the body of a C API call so that no exception ever reaches the caller (a C or
+/// Python host would abort): allocation failure becomes ENL_ERROR_OUT_OF_MEMORY, anything
+/// else ENL_ERROR_INVALID_DATA with what it said. Every entry point that returns enl_result
+/// goes through here.
+template <typename Body>
+enl_result Guarded(const char* fn, Body&& body) noexcept {
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
+  } catch (const std::exception& e) {
+    return Fail(ENL_ERROR_INVALID_DATA, "%s: failed: %s", fn, e.what());
+  } catch (...) {
+    return Fail(ENL_ERROR_INVALID_DATA, "%s: failed with an unknown exception", fn);
+  }
+}
+
+}  // namespace enliven::bridge

@@ -24,76 +24,84 @@ extern "C" {
 
 enl_result enl_recorder_create(enl_context* context, enl_character character,
                                enl_recorder** out_recorder) {
-  constexpr const char* fn = "enl_recorder_create";
-  uint32_t i;
-  ENL_TRY(ResolveCharacter(context, character, fn, &i));
-  ENL_TRY(CheckPointer(out_recorder, "out_recorder", fn));
-  try {
-    auto* r = new enl_recorder;
-    r->context = context;
-    r->character = character;
-    r->rig = context->characters.pose(i).rig;
-    r->recording.morph_count = context->characters.pose(i).morph_count();
-    r->recording.bones = r->rig->driven_bones;
-    *out_recorder = r;
-  } catch (const std::bad_alloc&) {
-    return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
-  }
-  return ENL_OK;
+  return enliven::bridge::Guarded("enl_recorder_create", [&]() -> enl_result {
+    constexpr const char* fn = "enl_recorder_create";
+    uint32_t i;
+    ENL_TRY(ResolveCharacter(context, character, fn, &i));
+    ENL_TRY(CheckPointer(out_recorder, "out_recorder", fn));
+    try {
+      auto* r = new enl_recorder;
+      r->context = context;
+      r->character = character;
+      r->rig = context->characters.pose(i).rig;
+      r->recording.morph_count = context->characters.pose(i).morph_count();
+      r->recording.bones = r->rig->driven_bones;
+      *out_recorder = r;
+    } catch (const std::bad_alloc&) {
+      return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
+    }
+    return ENL_OK;
+  });
 }
 
 enl_result enl_recorder_capture(enl_recorder* recorder) {
-  constexpr const char* fn = "enl_recorder_capture";
-  ENL_TRY(CheckPointer(recorder, "recorder", fn));
-  uint32_t i;
-  ENL_TRY(ResolveCharacter(recorder->context, recorder->character, fn, &i));
-  const auto& chars = recorder->context->characters;
-  auto& rec = recorder->recording;
-  const auto t = static_cast<float>(chars.time(i));
-  if (!rec.times.empty() && t <= rec.times.back()) return ENL_OK;
-  const auto& pose = chars.pose(i);
-  try {
-    rec.times.push_back(t);
-    rec.weights.insert(rec.weights.end(), pose.weights.begin(),
-                       pose.weights.begin() + pose.morph_count());
-    const auto bones = recorder->rig->rig.bones();
-    for (size_t b = 0; b < rec.bones.size(); ++b) {
-      // Bones the engine posed itself are recorded as it posed them, so that a bake
-      // shows them (the demo's bending arm).
-      const auto& offset = pose.has_input[b] ? pose.inputs[b] : pose.offsets[b];
-      rec.transforms.push_back(enliven::animation::ApplyOffset(bones[rec.bones[b]].rest, offset));
+  return enliven::bridge::Guarded("enl_recorder_capture", [&]() -> enl_result {
+    constexpr const char* fn = "enl_recorder_capture";
+    ENL_TRY(CheckPointer(recorder, "recorder", fn));
+    uint32_t i;
+    ENL_TRY(ResolveCharacter(recorder->context, recorder->character, fn, &i));
+    const auto& chars = recorder->context->characters;
+    auto& rec = recorder->recording;
+    const auto t = static_cast<float>(chars.time(i));
+    if (!rec.times.empty() && t <= rec.times.back()) return ENL_OK;
+    const auto& pose = chars.pose(i);
+    try {
+      rec.times.push_back(t);
+      rec.weights.insert(rec.weights.end(), pose.weights.begin(),
+                         pose.weights.begin() + pose.morph_count());
+      const auto bones = recorder->rig->rig.bones();
+      for (size_t b = 0; b < rec.bones.size(); ++b) {
+        // Bones the engine posed itself are recorded as it posed them, so that a bake
+        // shows them (the demo's bending arm).
+        const auto& offset = pose.has_input[b] ? pose.inputs[b] : pose.offsets[b];
+        rec.transforms.push_back(enliven::animation::ApplyOffset(bones[rec.bones[b]].rest, offset));
+      }
+    } catch (const std::bad_alloc&) {
+      return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory after %zu frames", fn,
+                  rec.times.size());
     }
-  } catch (const std::bad_alloc&) {
-    return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory after %zu frames", fn,
-                rec.times.size());
-  }
-  return ENL_OK;
+    return ENL_OK;
+  });
 }
 
 enl_result enl_recorder_get_frame_count(const enl_recorder* recorder, uint32_t* out_count) {
-  constexpr const char* fn = "enl_recorder_get_frame_count";
-  ENL_TRY(CheckPointer(recorder, "recorder", fn));
-  ENL_TRY(CheckPointer(out_count, "out_count", fn));
-  *out_count = static_cast<uint32_t>(recorder->recording.frame_count());
-  return ENL_OK;
+  return enliven::bridge::Guarded("enl_recorder_get_frame_count", [&]() -> enl_result {
+    constexpr const char* fn = "enl_recorder_get_frame_count";
+    ENL_TRY(CheckPointer(recorder, "recorder", fn));
+    ENL_TRY(CheckPointer(out_count, "out_count", fn));
+    *out_count = static_cast<uint32_t>(recorder->recording.frame_count());
+    return ENL_OK;
+  });
 }
 
 enl_result enl_recorder_write_glb(const enl_recorder* recorder, const char* path) {
-  constexpr const char* fn = "enl_recorder_write_glb";
-  ENL_TRY(CheckPointer(recorder, "recorder", fn));
-  ENL_TRY(CheckPointer(path, "path", fn));
-  const auto& rig = recorder->rig->rig;
-  if (!rig.mesh())
-    return Fail(ENL_ERROR_UNSUPPORTED, "%s: rig '%s' carries no mesh to bake", fn,
-                rig.name().c_str());
-  try {
-    std::string error;
-    if (!enliven::animation::WriteGlbFile(rig, &recorder->recording, path, &error))
-      return Fail(ENL_ERROR_IO, "%s: %s", fn, error.c_str());
-  } catch (const std::bad_alloc&) {
-    return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
-  }
-  return ENL_OK;
+  return enliven::bridge::Guarded("enl_recorder_write_glb", [&]() -> enl_result {
+    constexpr const char* fn = "enl_recorder_write_glb";
+    ENL_TRY(CheckPointer(recorder, "recorder", fn));
+    ENL_TRY(CheckPointer(path, "path", fn));
+    const auto& rig = recorder->rig->rig;
+    if (!rig.mesh())
+      return Fail(ENL_ERROR_UNSUPPORTED, "%s: rig '%s' carries no mesh to bake", fn,
+                  rig.name().c_str());
+    try {
+      std::string error;
+      if (!enliven::animation::WriteGlbFile(rig, &recorder->recording, path, &error))
+        return Fail(ENL_ERROR_IO, "%s: %s", fn, error.c_str());
+    } catch (const std::bad_alloc&) {
+      return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
+    }
+    return ENL_OK;
+  });
 }
 
 void enl_recorder_destroy(enl_recorder* recorder) { delete recorder; }

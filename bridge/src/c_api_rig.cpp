@@ -131,105 +131,121 @@ using enliven::bridge::Fail;
 extern "C" {
 
 enl_result enl_rig_create_builtin(enl_context* context, enl_rig* out_rig) {
-  constexpr const char* fn = "enl_rig_create_builtin";
-  ENL_TRY(CheckContext(context, fn));
-  ENL_TRY(CheckPointer(out_rig, "out_rig", fn));
-  try {
-    return enliven::bridge::AddRigEntry(context, enliven::animation::MakeDefaultCharacterDesc(),
-                                        nullptr, fn, out_rig, nullptr);
-  } catch (const std::bad_alloc&) {
-    return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
-  }
+  return enliven::bridge::Guarded("enl_rig_create_builtin", [&]() -> enl_result {
+    constexpr const char* fn = "enl_rig_create_builtin";
+    ENL_TRY(CheckContext(context, fn));
+    ENL_TRY(CheckPointer(out_rig, "out_rig", fn));
+    try {
+      return enliven::bridge::AddRigEntry(context, enliven::animation::MakeDefaultCharacterDesc(),
+                                          nullptr, fn, out_rig, nullptr);
+    } catch (const std::bad_alloc&) {
+      return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
+    }
+  });
 }
 
 enl_result enl_rig_create_from_file(enl_context* context, const char* path, enl_rig* out_rig) {
-  enl_rig_desc desc{};
-  desc.path = path;
-  return enliven::bridge::CreateRig(context, &desc, out_rig, nullptr, "enl_rig_create_from_file");
+  return enliven::bridge::Guarded("enl_rig_create_from_file", [&]() -> enl_result {
+    enl_rig_desc desc{};
+    desc.path = path;
+    return enliven::bridge::CreateRig(context, &desc, out_rig, nullptr, "enl_rig_create_from_file");
+  });
 }
 
 enl_result enl_rig_create(enl_context* context, const enl_rig_desc* desc, enl_rig* out_rig,
                           enl_mapping_error* out_error) {
-  return enliven::bridge::CreateRig(context, desc, out_rig, out_error, "enl_rig_create");
+  return enliven::bridge::Guarded("enl_rig_create", [&]() -> enl_result {
+    return enliven::bridge::CreateRig(context, desc, out_rig, out_error, "enl_rig_create");
+  });
 }
 
 enl_result enl_rig_destroy(enl_context* context, enl_rig rig) {
-  constexpr const char* fn = "enl_rig_destroy";
-  ENL_TRY(CheckContext(context, fn));
-  if (!context->FindRig(rig))
-    return Fail(ENL_ERROR_INVALID_HANDLE, "%s: rig handle 0x%08x is not alive", fn, rig.id);
-  context->RemoveRig(rig);
-  return ENL_OK;
+  return enliven::bridge::Guarded("enl_rig_destroy", [&]() -> enl_result {
+    constexpr const char* fn = "enl_rig_destroy";
+    ENL_TRY(CheckContext(context, fn));
+    if (!context->FindRig(rig))
+      return Fail(ENL_ERROR_INVALID_HANDLE, "%s: rig handle 0x%08x is not alive", fn, rig.id);
+    context->RemoveRig(rig);
+    return ENL_OK;
+  });
 }
 
 enl_result enl_rig_get_counts(const enl_context* context, enl_rig rig, uint32_t* out_morph_count,
                               uint32_t* out_bone_count) {
-  constexpr const char* fn = "enl_rig_get_counts";
-  ENL_TRY(CheckContext(context, fn));
-  ENL_TRY(CheckPointer(out_morph_count, "out_morph_count", fn));
-  ENL_TRY(CheckPointer(out_bone_count, "out_bone_count", fn));
-  const auto* entry = context->FindRig(rig);
-  if (!entry)
-    return Fail(ENL_ERROR_INVALID_HANDLE, "%s: rig handle 0x%08x is not alive", fn, rig.id);
-  *out_morph_count = static_cast<uint32_t>((*entry)->rig.morph_names().size());
-  *out_bone_count = static_cast<uint32_t>((*entry)->rig.bones().size());
-  return ENL_OK;
+  return enliven::bridge::Guarded("enl_rig_get_counts", [&]() -> enl_result {
+    constexpr const char* fn = "enl_rig_get_counts";
+    ENL_TRY(CheckContext(context, fn));
+    ENL_TRY(CheckPointer(out_morph_count, "out_morph_count", fn));
+    ENL_TRY(CheckPointer(out_bone_count, "out_bone_count", fn));
+    const auto* entry = context->FindRig(rig);
+    if (!entry)
+      return Fail(ENL_ERROR_INVALID_HANDLE, "%s: rig handle 0x%08x is not alive", fn, rig.id);
+    *out_morph_count = static_cast<uint32_t>((*entry)->rig.morph_names().size());
+    *out_bone_count = static_cast<uint32_t>((*entry)->rig.bones().size());
+    return ENL_OK;
+  });
 }
 
 enl_result enl_rig_get_info(const enl_context* context, enl_rig rig, enl_rig_info* out_info) {
-  constexpr const char* fn = "enl_rig_get_info";
-  ENL_TRY(CheckContext(context, fn));
-  ENL_TRY(CheckPointer(out_info, "out_info", fn));
-  const auto* entry = context->FindRig(rig);
-  if (!entry)
-    return Fail(ENL_ERROR_INVALID_HANDLE, "%s: rig handle 0x%08x is not alive", fn, rig.id);
-  const auto& e = **entry;
-  enl_rig_info info{};
-  info.format = static_cast<int32_t>(e.rig.source().format);
-  info.facing_source = static_cast<int32_t>(e.facing.source);
-  for (int k = 0; k < 3; ++k) {
-    info.forward[k] = e.facing.forward[k];
-    info.up[k] = e.facing.up[k];
-  }
-  info.bone_count = static_cast<uint32_t>(e.rig.bones().size());
-  info.morph_count = static_cast<uint32_t>(e.rig.morph_names().size());
-  info.expression_count = static_cast<uint32_t>(e.rig.source().expressions.size());
-  info.binding_count = static_cast<uint32_t>(e.report.size());
-  *out_info = info;
-  return ENL_OK;
+  return enliven::bridge::Guarded("enl_rig_get_info", [&]() -> enl_result {
+    constexpr const char* fn = "enl_rig_get_info";
+    ENL_TRY(CheckContext(context, fn));
+    ENL_TRY(CheckPointer(out_info, "out_info", fn));
+    const auto* entry = context->FindRig(rig);
+    if (!entry)
+      return Fail(ENL_ERROR_INVALID_HANDLE, "%s: rig handle 0x%08x is not alive", fn, rig.id);
+    const auto& e = **entry;
+    enl_rig_info info{};
+    info.format = static_cast<int32_t>(e.rig.source().format);
+    info.facing_source = static_cast<int32_t>(e.facing.source);
+    for (int k = 0; k < 3; ++k) {
+      info.forward[k] = e.facing.forward[k];
+      info.up[k] = e.facing.up[k];
+    }
+    info.bone_count = static_cast<uint32_t>(e.rig.bones().size());
+    info.morph_count = static_cast<uint32_t>(e.rig.morph_names().size());
+    info.expression_count = static_cast<uint32_t>(e.rig.source().expressions.size());
+    info.binding_count = static_cast<uint32_t>(e.report.size());
+    *out_info = info;
+    return ENL_OK;
+  });
 }
 
 enl_result enl_rig_get_binding_entry(const enl_context* context, enl_rig rig, uint32_t index,
                                      enl_binding_entry* out_entry) {
-  constexpr const char* fn = "enl_rig_get_binding_entry";
-  ENL_TRY(CheckContext(context, fn));
-  ENL_TRY(CheckPointer(out_entry, "out_entry", fn));
-  const auto* entry = context->FindRig(rig);
-  if (!entry)
-    return Fail(ENL_ERROR_INVALID_HANDLE, "%s: rig handle 0x%08x is not alive", fn, rig.id);
-  const auto& report = (*entry)->report;
-  if (index >= report.size())
-    return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: index %u is not below the entry count %zu", fn,
-                index, report.size());
-  const enliven::bridge::BindingReportEntry& r = report[index];
-  out_entry->kind = static_cast<int32_t>(r.kind);
-  out_entry->channel = r.channel.c_str();
-  out_entry->bound_to = r.bound_to.c_str();
-  out_entry->source = r.source.c_str();
-  out_entry->note = r.note.c_str();
-  return ENL_OK;
+  return enliven::bridge::Guarded("enl_rig_get_binding_entry", [&]() -> enl_result {
+    constexpr const char* fn = "enl_rig_get_binding_entry";
+    ENL_TRY(CheckContext(context, fn));
+    ENL_TRY(CheckPointer(out_entry, "out_entry", fn));
+    const auto* entry = context->FindRig(rig);
+    if (!entry)
+      return Fail(ENL_ERROR_INVALID_HANDLE, "%s: rig handle 0x%08x is not alive", fn, rig.id);
+    const auto& report = (*entry)->report;
+    if (index >= report.size())
+      return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: index %u is not below the entry count %zu", fn,
+                  index, report.size());
+    const enliven::bridge::BindingReportEntry& r = report[index];
+    out_entry->kind = static_cast<int32_t>(r.kind);
+    out_entry->channel = r.channel.c_str();
+    out_entry->bound_to = r.bound_to.c_str();
+    out_entry->source = r.source.c_str();
+    out_entry->note = r.note.c_str();
+    return ENL_OK;
+  });
 }
 
 enl_result enl_rig_get_binding_report(const enl_context* context, enl_rig rig,
                                       const char** out_text) {
-  constexpr const char* fn = "enl_rig_get_binding_report";
-  ENL_TRY(CheckContext(context, fn));
-  ENL_TRY(CheckPointer(out_text, "out_text", fn));
-  const auto* entry = context->FindRig(rig);
-  if (!entry)
-    return Fail(ENL_ERROR_INVALID_HANDLE, "%s: rig handle 0x%08x is not alive", fn, rig.id);
-  *out_text = (*entry)->report_text.c_str();
-  return ENL_OK;
+  return enliven::bridge::Guarded("enl_rig_get_binding_report", [&]() -> enl_result {
+    constexpr const char* fn = "enl_rig_get_binding_report";
+    ENL_TRY(CheckContext(context, fn));
+    ENL_TRY(CheckPointer(out_text, "out_text", fn));
+    const auto* entry = context->FindRig(rig);
+    if (!entry)
+      return Fail(ENL_ERROR_INVALID_HANDLE, "%s: rig handle 0x%08x is not alive", fn, rig.id);
+    *out_text = (*entry)->report_text.c_str();
+    return ENL_OK;
+  });
 }
 
 }  // extern "C"

@@ -3,6 +3,7 @@
 // The built-in profile. It is plain profile JSON, loaded by the same loader as any file
 // (tests/mood/default_profile_test.cpp checks what it does), so the sources travel with
 // the numbers as comments. "HUMAN_DATA n" is a section of shared/HUMAN_DATA.md.
+#include <new>
 #include <string_view>
 
 #include "enliven/mood/profile.h"
@@ -288,10 +289,13 @@ constexpr std::string_view kDefaultProfileJson = R"json(
 std::string_view DefaultProfileJson() { return kDefaultProfileJson; }
 
 const Profile& DefaultProfile() {
-  // Parsed once; the tests prove it loads, so the empty-profile fallback never runs.
+  // Parsed once. The tests prove the text loads, so a failure here is the allocator's:
+  // throw, so that the static is initialised again on the next call, instead of keeping
+  // an empty profile (a blank face) for the rest of the process.
   static const Profile profile = [] {
     Profile p;
-    LoadProfileFromJson(kDefaultProfileJson, "default_profile.cpp", &p, nullptr);
+    if (!LoadProfileFromJson(kDefaultProfileJson, "default_profile.cpp", &p, nullptr))
+      throw std::bad_alloc();
     return p;
   }();
   return profile;

@@ -752,5 +752,24 @@ TEST(ProfileJobTest, RunDoesNotAllocate) {
   }
 }
 
+// A failure while loading the built-in profile (memory ran out on first use) used to
+// leave an empty profile behind for the rest of the process: every face blank. Now the
+// call throws and the next one loads it. Needs a process in which nothing loaded it yet,
+// as ctest runs each test; run in one binary after other tests, it skips.
+TEST(DefaultProfile, AFailedFirstLoadIsRetriedNotKeptEmpty) {
+  bool threw = false;
+  {
+    test::FailAllocation fail(1);
+    try {
+      (void)DefaultProfile();
+    } catch (const std::bad_alloc&) {
+      threw = true;
+    }
+    if (!fail.failed()) GTEST_SKIP() << "the built-in profile was already loaded in this process";
+  }
+  EXPECT_TRUE(threw);
+  EXPECT_GT(DefaultProfile().term_count(), 20);
+}
+
 }  // namespace
 }  // namespace enliven::mood

@@ -355,7 +355,8 @@ std::string SaveProfileToJson(const ProfileDesc& desc);
 
 /// The built-in profile's JSON, every number with its source in a comment.
 std::string_view DefaultProfileJson();
-/// DefaultProfileJson() loaded once, on first use (thread-safe).
+/// DefaultProfileJson() loaded once, on first use (thread-safe). Throws std::bad_alloc if
+/// memory runs out while loading; the next call tries again.
 const Profile& DefaultProfile();
 
 }  // namespace enliven::mood

@@ -1,0 +1,231 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+// No exception crosses the C API: every kind of call is run with its 1st, 2nd, ...
+// allocation failing, and must return an error, leave the context as it was and usable,
+// and never terminate the process. Two ways to fail: the context's allocator hook returns
+// NULL (Enliven's own containers throw std::bad_alloc inside the call), or the global
+// operator new throws (anything on the global heap: the built-in mesh, tinygltf, muParser,
+// recorders). The global sweep is not run on the JSON readers: nlohmann-json allocates in
+// its destructors, where any failure terminates whatever the caller does
+// (json_value::destroy); docs/testing.md says so.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <string>
+
+#include "enliven/enliven.h"
+#include "support/allocation_counter.h"
+#include "support/assets.h"
+
+namespace enliven::test {
+namespace {
+
+// Failing allocation n for n = 1, 2, ... up to 48, then in growing steps: a glTF load makes
+// thousands of allocations and each retry parses the file again.
+size_t NextN(size_t n) { return n < 48 ? n + 1 : n + n / 6; }
+
+// The hook allocator's own countdown: 0 means never fail.
+thread_local size_t t_hook_countdown = 0;
+thread_local bool t_hook_failed = false;
+
+void* HookAlloc(size_t size, void*) {
+  if (t_hook_countdown != 0 && --t_hook_countdown == 0) {
+    t_hook_failed = true;
+    return nullptr;
+  }
+  return std::malloc(size);
+}
+void HookFree(void* p, void*) { std::free(p); }
+
+enum class Inject { kHooks, kGlobalHeap };
+
+/// Calls `call` with each chosen allocation failing until one run needs fewer allocations
+/// than the failing index (it then succeeds). Every failed run must return an error;
+/// `check` then verifies that the context is unharmed. Returns the failed runs.
+int SweepFailures(Inject inject, const char* what, const std::function<enl_result()>& call,
+                  const std::function<void()>& check) {
+  int failures = 0;
+  for (size_t n = 1; n < 200000; n = NextN(n)) {
+    enl_result r;
+    bool failed;
+    if (inject == Inject::kGlobalHeap) {
+      FailAllocation fail(n);
+      r = call();
+      failed = fail.failed();
+    } else {
+      t_hook_failed = false;
+      t_hook_countdown = n;
+      r = call();
+      t_hook_countdown = 0;
+      failed = t_hook_failed;
+    }
+    if (!failed) {
+      EXPECT_EQ(r, ENL_OK) << what << ": " << enl_last_error();
+      return failures;
+    }
+    ++failures;
+    EXPECT_NE(r, ENL_OK) << what << " succeeded although allocation " << n << " failed";
+    if (r == ENL_OK) return failures;
+    EXPECT_NE(std::string(enl_last_error()), "") << what;
+    check();
+  }
+  ADD_FAILURE() << what << " never succeeded";
+  return failures;
+}
+
+class Harness {
+ public:
+  Harness() {
+    enl_context_desc desc0{};
+    desc0.allocator = {&HookAlloc, &HookFree, nullptr};
+    EXPECT_EQ(enl_context_create(&desc0, &context_), ENL_OK);
+    EXPECT_EQ(enl_rig_create_builtin(context_, &rig_), ENL_OK);
+    enl_character_desc desc{};
+    desc.rig = rig_;
+    desc.seed = 1;
+    EXPECT_EQ(enl_character_create(context_, &desc, &npc_), ENL_OK);
+  }
+  ~Harness() { enl_context_destroy(context_); }
+  Harness(const Harness&) = delete;
+  Harness& operator=(const Harness&) = delete;
+
+  /// The context still updates and its character's pose is finite, and nothing was added.
+  void Check(uint32_t characters = 1) const {
+    EXPECT_EQ(enl_context_update(context_, 1.0f / 60.0f), ENL_OK);
+    uint32_t count = 0;
+    EXPECT_EQ(enl_context_get_character_count(context_, &count), ENL_OK);
+    EXPECT_EQ(count, characters);
+    uint32_t morphs = 0;
+    EXPECT_EQ(enl_character_get_morph_count(context_, npc_, &morphs), ENL_OK);
+    float w[64];
+    ASSERT_LE(morphs, 64u);
+    EXPECT_EQ(enl_character_get_morph_weights(context_, npc_, w, morphs), ENL_OK);
+    for (uint32_t k = 0; k < morphs; ++k) EXPECT_TRUE(std::isfinite(w[k]));
+  }
+
+  enl_context* context() const { return context_; }
+  enl_rig rig() const { return rig_; }
+  enl_character npc() const { return npc_; }
+
+ private:
+  enl_context* context_ = nullptr;
+  enl_rig rig_{};
+  enl_character npc_{};
+};
+
+TEST(CApiFailure, ContextAndBuiltInRigCreationSurviveEveryAllocationFailure) {
+  for (Inject inject : {Inject::kHooks, Inject::kGlobalHeap}) {
+    EXPECT_GT(SweepFailures(
+                  inject, "enl_context_create",
+                  [] {
+                    enl_context_desc desc{};
+                    desc.allocator = {&HookAlloc, &HookFree, nullptr};
+                    enl_context* c = nullptr;
+                    const enl_result r = enl_context_create(&desc, &c);
+                    enl_context_destroy(c);
+                    return r;
+                  },
+                  [] {}),
+              0);
+    Harness h;
+    EXPECT_GT(SweepFailures(
+                  inject, "enl_rig_create_builtin",
+                  [&] {
+                    enl_rig rig{};
+                    const enl_result r = enl_rig_create_builtin(h.context(), &rig);
+                    if (r == ENL_OK) enl_rig_destroy(h.context(), rig);
+                    return r;
+                  },
+                  [&] { h.Check(); }),
+              0);
+  }
+}
+
+TEST(CApiFailure, CharactersSurviveEveryAllocationFailure) {
+  Harness h;
+  EXPECT_GT(SweepFailures(
+                Inject::kHooks, "enl_character_create",
+                [&] {
+                  enl_character_desc desc{};
+                  desc.rig = h.rig();
+                  enl_character c{};
+                  const enl_result r = enl_character_create(h.context(), &desc, &c);
+                  if (r == ENL_OK) enl_character_destroy(h.context(), c);
+                  return r;
+                },
+                [&] { h.Check(); }),
+            0);
+  EXPECT_GT(SweepFailures(
+                Inject::kHooks, "enl_character_set_profile_override",
+                [&] {
+                  const enl_result r = enl_character_set_profile_override(
+                      h.context(), h.npc(), "eyelid_baseline", 0.1f);
+                  if (r == ENL_OK) enl_character_clear_profile_overrides(h.context(), h.npc());
+                  return r;
+                },
+                [&] { h.Check(); }),
+            0);
+}
+
+TEST(CApiFailure, FileRigsAndMappingsSurviveEveryAllocationFailure) {
+  ENLIVEN_ASSETS(dir);
+  Harness h;
+  const std::string path = Asset(dir, "RobotExpressive/RobotExpressive.glb").string();
+  EXPECT_GT(SweepFailures(
+                Inject::kHooks, "enl_rig_create",
+                [&] {
+                  enl_rig_desc desc{};
+                  desc.path = path.c_str();
+                  desc.mapping_json = R"({"outputs": {"Sad": {"from": "joy", "curve": [[0, 0], [1, 1]]}}})";
+                  enl_rig rig{};
+                  const enl_result r = enl_rig_create(h.context(), &desc, &rig, nullptr);
+                  if (r == ENL_OK) enl_rig_destroy(h.context(), rig);
+                  return r;
+                },
+                [&] { h.Check(); }),
+            0);
+}
+
+TEST(CApiFailure, ExpressionsSurviveEveryAllocationFailure) {
+  Harness h;
+  EXPECT_GT(SweepFailures(
+                Inject::kGlobalHeap, "enl_expressions_create",
+                [&] {
+                  enl_expression_desc d{};
+                  d.output = "leftBiceps.scale";
+                  d.expression = "leftLowerArm.rotX / 240 + 1";
+                  enl_expressions e{};
+                  const enl_result r = enl_expressions_create(h.context(), &d, 1, &e, nullptr);
+                  if (r == ENL_OK) enl_expressions_destroy(h.context(), e);
+                  return r;
+                },
+                [&] { h.Check(); }),
+            0);
+  // Profiles live on the global heap and are read by nlohmann-json: their failures are
+  // the parser's (checked in the profile tests); here, that a context whose profile table
+  // is full or whose JSON is bad stays usable is enough.
+}
+
+TEST(CApiFailure, RecordingSurvivesEveryAllocationFailure) {
+  Harness h;
+  // (Writing the .glb builds its JSON with nlohmann-json: not swept, see the top.)
+  EXPECT_GT(SweepFailures(
+                Inject::kGlobalHeap, "enl_recorder_create/capture",
+                [&] {
+                  enl_recorder* rec = nullptr;
+                  enl_result r = enl_recorder_create(h.context(), h.npc(), &rec);
+                  for (int f = 0; r == ENL_OK && f < 40; ++f) {
+                    enl_context_update(h.context(), 1.0f / 30.0f);
+                    r = enl_recorder_capture(rec);
+                  }
+                  enl_recorder_destroy(rec);
+                  return r;
+                },
+                [&] { h.Check(); }),
+            0);
+}
+
+}  // namespace
+}  // namespace enliven::test
