@@ -42,7 +42,7 @@ const char* enl_version_string(void) {
 #undef ENL_STR2
 }
 
-const char* enl_result_string(enl_result result) {
+const char* enl_result_string(int32_t result) {
   switch (result) {
     case ENL_OK: return "ok";
     case ENL_ERROR_INVALID_ARGUMENT: return "invalid argument";

@@ -13,7 +13,7 @@ using enliven::bridge::ResolveCharacter;
 
 namespace {
 
-enl_result CheckHand(enl_hand hand, const char* fn) {
+enl_result CheckHand(int32_t hand, const char* fn) {
   if (hand != ENL_HAND_LEFT && hand != ENL_HAND_RIGHT)
     return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: unknown hand %d", fn, static_cast<int>(hand));
   return ENL_OK;
@@ -55,7 +55,7 @@ enl_result enl_character_get_breathing(const enl_context* context, enl_character
   });
 }
 
-enl_result enl_character_set_grip(enl_context* context, enl_character character, enl_hand hand,
+enl_result enl_character_set_grip(enl_context* context, enl_character character, int32_t hand,
                                   float tension) {
   return enliven::bridge::Guarded("enl_character_set_grip", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_grip";
@@ -69,7 +69,7 @@ enl_result enl_character_set_grip(enl_context* context, enl_character character,
 }
 
 enl_result enl_character_set_grip_hold(enl_context* context, enl_character character,
-                                       enl_hand hand, int32_t holding, float hold_tension) {
+                                       int32_t hand, int32_t holding, float hold_tension) {
   return enliven::bridge::Guarded("enl_character_set_grip_hold", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_grip_hold";
     uint32_t i;
@@ -101,7 +101,7 @@ enl_result enl_character_set_idle_noise(enl_context* context, enl_character char
 }
 
 enl_result enl_character_set_input_bones(enl_context* context, enl_character character,
-                                         enl_bone_space space, const enl_bone_pose* poses,
+                                         int32_t space, const enl_bone_pose* poses,
                                          uint32_t count) {
   return enliven::bridge::Guarded("enl_character_set_input_bones", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_input_bones";

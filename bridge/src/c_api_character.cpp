@@ -185,7 +185,7 @@ enl_result enl_character_get_bone_name(const enl_context* context, enl_character
 }
 
 enl_result enl_character_get_bone_poses(const enl_context* context, enl_character character,
-                                        enl_bone_space space, enl_bone_pose* out_poses,
+                                        int32_t space, enl_bone_pose* out_poses,
                                         uint32_t capacity) {
   return enliven::bridge::Guarded("enl_character_get_bone_poses", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_get_bone_poses";
@@ -237,7 +237,7 @@ enl_result enl_character_request_blink(enl_context* context, enl_character chara
   });
 }
 
-enl_result enl_character_request_wink(enl_context* context, enl_character character, enl_eye eye,
+enl_result enl_character_request_wink(enl_context* context, enl_character character, int32_t eye,
                                       float hold_seconds) {
   return enliven::bridge::Guarded("enl_character_request_wink", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_request_wink";
@@ -268,7 +268,7 @@ enl_result enl_character_set_blink_rate(enl_context* context, enl_character char
 }
 
 enl_result enl_character_set_conversation_mode(enl_context* context, enl_character character,
-                                               enl_conversation_mode mode) {
+                                               int32_t mode) {
   return enliven::bridge::Guarded("enl_character_set_conversation_mode", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_conversation_mode";
     uint32_t i;

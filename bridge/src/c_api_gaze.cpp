@@ -88,7 +88,7 @@ enl_gaze_desc FromSettings(const GazeSettings& s) {
 extern "C" {
 
 enl_result enl_character_set_world_transform(enl_context* context, enl_character character,
-                                             enl_world_space space, const float matrix[16]) {
+                                             int32_t space, const float matrix[16]) {
   return enliven::bridge::Guarded("enl_character_set_world_transform", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_world_transform";
     uint32_t i;
@@ -173,7 +173,7 @@ enl_result enl_character_set_facing(enl_context* context, enl_character characte
 }
 
 enl_result enl_character_set_eye_output(enl_context* context, enl_character character,
-                                        enl_eye_output output) {
+                                        int32_t output) {
   return enliven::bridge::Guarded("enl_character_set_eye_output", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_eye_output";
     uint32_t i;

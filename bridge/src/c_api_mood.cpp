@@ -115,13 +115,13 @@ enl_result Reload(enl_context* context, enl_profile profile, const char* json, c
 
 extern "C" {
 
-const char* enl_emotion_name(enl_emotion emotion) {
+const char* enl_emotion_name(int32_t emotion) {
   if (emotion < ENL_EMOTION_JOY || emotion >= ENL_EMOTION_COUNT) return nullptr;
   return mood::EmotionName(static_cast<mood::Emotion>(emotion));
 }
 
 enl_result enl_character_set_state(enl_context* context, enl_character character,
-                                   enl_state state, float value) {
+                                   int32_t state, float value) {
   return enliven::bridge::Guarded("enl_character_set_state", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_state";
     uint32_t i;
@@ -154,7 +154,7 @@ enl_result enl_character_set_state(enl_context* context, enl_character character
 }
 
 enl_result enl_character_set_emotion(enl_context* context, enl_character character,
-                                     enl_emotion emotion, float intensity) {
+                                     int32_t emotion, float intensity) {
   return enliven::bridge::Guarded("enl_character_set_emotion", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_emotion";
     uint32_t i;

@@ -79,7 +79,7 @@ typedef enum enl_result {
 
 /** A short English name for `result`, e.g. "invalid argument". Never NULL (unknown values
  * give "unknown result"). Static storage. Thread safe. */
-ENL_API const char* enl_result_string(enl_result result);
+ENL_API const char* enl_result_string(int32_t result);
 
 /** The message of the last failed call on this thread (it names the function and what
  * was wrong), or "" if none failed yet. Valid until the next Enliven call on this thread.
@@ -362,7 +362,7 @@ ENL_API enl_result enl_character_get_bone_name(const enl_context* context,
  * @return ENL_OK, ENL_ERROR_BUFFER_TOO_SMALL, ENL_ERROR_INVALID_ARGUMENT (bad space), ... */
 ENL_API enl_result enl_character_get_bone_poses(const enl_context* context,
                                                 enl_character character,
-                                                enl_bone_space space,
+                                                int32_t space,
                                                 enl_bone_pose* out_poses, uint32_t capacity);
 
 /** Seconds of simulated time the character has lived (the sum of its dts). */
@@ -382,7 +382,7 @@ ENL_API enl_result enl_character_request_blink(enl_context* context, enl_charact
  * @param hold_seconds [Limit: 0..60]
  * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE. */
 ENL_API enl_result enl_character_request_wink(enl_context* context, enl_character character,
-                                              enl_eye eye, float hold_seconds);
+                                              int32_t eye, float hold_seconds);
 
 /** Sets the character's base spontaneous blink rate (the mood layer scales it, e.g. in
  * conversation). 0 stops spontaneous blinks. [Limit: 0..60 per minute]
@@ -404,7 +404,7 @@ typedef enum enl_conversation_mode {
  * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (unknown mode), ENL_ERROR_INVALID_HANDLE. */
 ENL_API enl_result enl_character_set_conversation_mode(enl_context* context,
                                                        enl_character character,
-                                                       enl_conversation_mode mode);
+                                                       int32_t mode);
 
 /* ---- Affect: fatigue, pain, mood, emotions ------------------------------------------ */
 
@@ -434,19 +434,19 @@ typedef enum enl_emotion {
 } enl_emotion;
 
 /** The name of an emotion ("joy", ...), or NULL for an unknown value. Static storage. */
-ENL_API const char* enl_emotion_name(enl_emotion emotion);
+ENL_API const char* enl_emotion_name(int32_t emotion);
 
 /** Sets the target of one state value. Fatigue and pain take [0, 1], the PAD axes
  * [-1, 1]; values outside, NaN and infinities are refused (nothing is clamped silently).
  * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE. */
 ENL_API enl_result enl_character_set_state(enl_context* context, enl_character character,
-                                           enl_state state, float value);
+                                           int32_t state, float value);
 
 /** Sets the target intensity of an emotion, [0, 1] (0 lets it fade). Each emotion pushes
  * the mood by its PAD values while it lasts and shows its facial prototype.
  * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE. */
 ENL_API enl_result enl_character_set_emotion(enl_context* context, enl_character character,
-                                             enl_emotion emotion, float intensity);
+                                             int32_t emotion, float intensity);
 
 /** The same by name, case-insensitive ("joy", "sadness", "anger", "fear", "surprise",
  * "disgust", "contempt", "relief"). An unknown name is ENL_ERROR_INVALID_ARGUMENT. */
@@ -598,13 +598,13 @@ typedef enum enl_hand { ENL_HAND_LEFT = 0, ENL_HAND_RIGHT = 1 } enl_hand;
  * clenching and releasing a little around it; the profile's state terms add to it (anger,
  * fear and pain tighten, relief loosens). Default: the profile's (0.2). [Limit: 0..1] */
 ENL_API enl_result enl_character_set_grip(enl_context* context, enl_character character,
-                                          enl_hand hand, float tension);
+                                          int32_t hand, float tension);
 
 /** Says the hand holds an object (holding = 1) whose grip pose is `hold_tension`: the
  * fingers then stay on that pose and tension only modulates around it. holding = 0
  * releases it. @param hold_tension [Limit: 0..1] */
 ENL_API enl_result enl_character_set_grip_hold(enl_context* context, enl_character character,
-                                               enl_hand hand, int32_t holding,
+                                               int32_t hand, int32_t holding,
                                                float hold_tension);
 
 /** Sets the idle noise drives: amplitude multiplier (1: head about 1.5 degrees) and
@@ -621,7 +621,7 @@ ENL_API enl_result enl_character_set_idle_noise(enl_context* context, enl_charac
  * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (bone not driven, non-finite values, zero
  *   rotation, more than 64 poses), ENL_ERROR_INVALID_HANDLE. */
 ENL_API enl_result enl_character_set_input_bones(enl_context* context, enl_character character,
-                                                 enl_bone_space space,
+                                                 int32_t space,
                                                  const enl_bone_pose* poses, uint32_t count);
 
 /** Forgets every bone pose fed with enl_character_set_input_bones. */
@@ -653,7 +653,7 @@ typedef enum enl_world_space {
  *   mirroring, unknown space), ENL_ERROR_INVALID_HANDLE. */
 ENL_API enl_result enl_character_set_world_transform(enl_context* context,
                                                      enl_character character,
-                                                     enl_world_space space,
+                                                     int32_t space,
                                                      const float matrix[16]);
 
 /** Sets the attention target, a world-space point (metres): the look-at overrides the
@@ -686,7 +686,7 @@ typedef enum enl_eye_output {
  * rig whose eyeLook targets also turn the eyeballs turns them twice.)
  * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (unknown value), ENL_ERROR_INVALID_HANDLE. */
 ENL_API enl_result enl_character_set_eye_output(enl_context* context, enl_character character,
-                                                enl_eye_output output);
+                                                int32_t output);
 
 /** Sets the wander drives: mean saccades per minute (default 60; 0 holds the eyes still)
  * and a multiplier of their amplitudes (default 1); the profile's saccade scales multiply
