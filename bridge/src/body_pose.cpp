@@ -29,18 +29,39 @@ struct FingerRole {
   uint8_t hand, finger, joint;
 };
 
-// Grip's fingers are thumb, index, middle, ring, little; its joint levels run from the
-// hand outwards. The canonical roles have the first three fingers.
+// Grip's fingers are thumb 0, index 1, middle 2, ring 3, little 4; its joint levels run
+// from the hand outwards (0..2). A role the rig does not bind is skipped.
 constexpr FingerRole kFingerRoles[] = {
-    {BoneRole::kLeftThumbMetacarpal, 0, 0, 0},   {BoneRole::kLeftThumbProximal, 0, 0, 1},
-    {BoneRole::kLeftThumbDistal, 0, 0, 2},       {BoneRole::kLeftIndexProximal, 0, 1, 0},
-    {BoneRole::kLeftIndexIntermediate, 0, 1, 1}, {BoneRole::kLeftIndexDistal, 0, 1, 2},
-    {BoneRole::kLeftMiddleProximal, 0, 2, 0},    {BoneRole::kLeftMiddleIntermediate, 0, 2, 1},
-    {BoneRole::kLeftMiddleDistal, 0, 2, 2},      {BoneRole::kRightThumbMetacarpal, 1, 0, 0},
-    {BoneRole::kRightThumbProximal, 1, 0, 1},    {BoneRole::kRightThumbDistal, 1, 0, 2},
-    {BoneRole::kRightIndexProximal, 1, 1, 0},    {BoneRole::kRightIndexIntermediate, 1, 1, 1},
-    {BoneRole::kRightIndexDistal, 1, 1, 2},      {BoneRole::kRightMiddleProximal, 1, 2, 0},
-    {BoneRole::kRightMiddleIntermediate, 1, 2, 1}, {BoneRole::kRightMiddleDistal, 1, 2, 2},
+    {BoneRole::kLeftThumbMetacarpal, 0, 0, 0},
+    {BoneRole::kLeftThumbProximal, 0, 0, 1},
+    {BoneRole::kLeftThumbDistal, 0, 0, 2},
+    {BoneRole::kLeftIndexProximal, 0, 1, 0},
+    {BoneRole::kLeftIndexIntermediate, 0, 1, 1},
+    {BoneRole::kLeftIndexDistal, 0, 1, 2},
+    {BoneRole::kLeftMiddleProximal, 0, 2, 0},
+    {BoneRole::kLeftMiddleIntermediate, 0, 2, 1},
+    {BoneRole::kLeftMiddleDistal, 0, 2, 2},
+    {BoneRole::kLeftRingProximal, 0, 3, 0},
+    {BoneRole::kLeftRingIntermediate, 0, 3, 1},
+    {BoneRole::kLeftRingDistal, 0, 3, 2},
+    {BoneRole::kLeftLittleProximal, 0, 4, 0},
+    {BoneRole::kLeftLittleIntermediate, 0, 4, 1},
+    {BoneRole::kLeftLittleDistal, 0, 4, 2},
+    {BoneRole::kRightThumbMetacarpal, 1, 0, 0},
+    {BoneRole::kRightThumbProximal, 1, 0, 1},
+    {BoneRole::kRightThumbDistal, 1, 0, 2},
+    {BoneRole::kRightIndexProximal, 1, 1, 0},
+    {BoneRole::kRightIndexIntermediate, 1, 1, 1},
+    {BoneRole::kRightIndexDistal, 1, 1, 2},
+    {BoneRole::kRightMiddleProximal, 1, 2, 0},
+    {BoneRole::kRightMiddleIntermediate, 1, 2, 1},
+    {BoneRole::kRightMiddleDistal, 1, 2, 2},
+    {BoneRole::kRightRingProximal, 1, 3, 0},
+    {BoneRole::kRightRingIntermediate, 1, 3, 1},
+    {BoneRole::kRightRingDistal, 1, 3, 2},
+    {BoneRole::kRightLittleProximal, 1, 4, 0},
+    {BoneRole::kRightLittleIntermediate, 1, 4, 1},
+    {BoneRole::kRightLittleDistal, 1, 4, 2},
 };
 
 glm::vec3 Position(const glm::mat4& m) { return glm::vec3(m[3]); }

@@ -71,6 +71,12 @@ inline constexpr int kMorphChannelCount = static_cast<int>(MorphChannel::kCount)
   X(LeftMiddleProximal, "leftMiddleProximal")                                          \
   X(LeftMiddleIntermediate, "leftMiddleIntermediate")                                  \
   X(LeftMiddleDistal, "leftMiddleDistal")                                              \
+  X(LeftRingProximal, "leftRingProximal")                                              \
+  X(LeftRingIntermediate, "leftRingIntermediate")                                      \
+  X(LeftRingDistal, "leftRingDistal")                                                  \
+  X(LeftLittleProximal, "leftLittleProximal")                                          \
+  X(LeftLittleIntermediate, "leftLittleIntermediate")                                  \
+  X(LeftLittleDistal, "leftLittleDistal")                                              \
   X(RightThumbMetacarpal, "rightThumbMetacarpal")                                      \
   X(RightThumbProximal, "rightThumbProximal") X(RightThumbDistal, "rightThumbDistal")  \
   X(RightIndexProximal, "rightIndexProximal")                                          \
@@ -78,7 +84,13 @@ inline constexpr int kMorphChannelCount = static_cast<int>(MorphChannel::kCount)
   X(RightIndexDistal, "rightIndexDistal")                                              \
   X(RightMiddleProximal, "rightMiddleProximal")                                        \
   X(RightMiddleIntermediate, "rightMiddleIntermediate")                                \
-  X(RightMiddleDistal, "rightMiddleDistal")
+  X(RightMiddleDistal, "rightMiddleDistal")                                            \
+  X(RightRingProximal, "rightRingProximal")                                            \
+  X(RightRingIntermediate, "rightRingIntermediate")                                    \
+  X(RightRingDistal, "rightRingDistal")                                                \
+  X(RightLittleProximal, "rightLittleProximal")                                        \
+  X(RightLittleIntermediate, "rightLittleIntermediate")                                \
+  X(RightLittleDistal, "rightLittleDistal")
 
 enum class BoneRole : uint16_t {
 #define ENLIVEN_X(id, name) k##id,
