@@ -401,6 +401,22 @@ class BoneBinder {
       if (c >= 0 && c != hips && c != BoneOf(R::kSpine) && (below < 0 || IsUnder(c, below)))
         Take(R::kChest, c, BindSource::kStructure);
     }
+    // Neck and head along a spine chain that goes on past the chest (rigify's metarig:
+    // spine.004 and .005 are the neck, spine.006 the head): the neck is the chest's child
+    // on the chain, the head the chain's last bone.
+    auto spine_child = [&](int32_t b) {
+      for (size_t c = 0; c < bones_.size(); ++c)
+        if (bones_[c].parent == b && !taken_[c] && parsed_[c].core == "spine")
+          return static_cast<int32_t>(c);
+      return int32_t{-1};
+    };
+    if (Open(R::kNeck) && BoneOf(R::kChest) >= 0)
+      Take(R::kNeck, spine_child(BoneOf(R::kChest)), BindSource::kStructure);
+    if (Open(R::kHead) && BoneOf(R::kNeck) >= 0) {
+      int32_t last = -1;
+      for (int32_t b = spine_child(BoneOf(R::kNeck)); b >= 0; b = spine_child(b)) last = b;
+      Take(R::kHead, last, BindSource::kStructure);
+    }
     // Eyes: a bone below the head whose name has "eye" and a side ("LeftEyeball",
     // "eye_joint_L").
     for (BoneRole eye : {R::kLeftEye, R::kRightEye}) {

@@ -266,6 +266,41 @@ TEST(Binding, BlenderRigifyNames) {
   ExpectBinding(rig, BindRig(rig), e);
 }
 
+// The metarig as rigify makes it: no neck or head by name, the spine chain runs on
+// (spine.004, .005 neck, spine.006 head), the eyes under a face bone.
+TEST(Binding, BlenderRigifyMetarigChain) {
+  RigBuilder rb;
+  rb.Add("spine", "");
+  for (int i = 1; i <= 6; ++i)
+    rb.Add("spine.00" + std::to_string(i),
+           i == 1 ? std::string("spine") : "spine.00" + std::to_string(i - 1));
+  rb.Add("face", "spine.006").Add("eye.L", "face").Add("eye.R", "face").Add("jaw", "face");
+  for (const std::string s : {"L", "R"}) {
+    rb.Add("shoulder." + s, "spine.003")
+        .Add("upper_arm." + s, "shoulder." + s)
+        .Add("forearm." + s, "upper_arm." + s)
+        .Add("hand." + s, "forearm." + s);
+  }
+  const Rig rig = rb.Build();
+  ExpectBinding(rig, BindRig(rig),
+                {{R::kHips, {"spine", S::kName}},
+                 {R::kSpine, {"spine.001", S::kName}},
+                 {R::kChest, {"spine.003", S::kStructure}},  // Where the shoulders hang.
+                 {R::kNeck, {"spine.004", S::kStructure}},
+                 {R::kHead, {"spine.006", S::kStructure}},
+                 {R::kJaw, {"jaw", S::kExact}},
+                 {R::kLeftEye, {"eye.L", S::kName}},
+                 {R::kRightEye, {"eye.R", S::kName}},
+                 {R::kLeftShoulder, {"shoulder.L", S::kName}},
+                 {R::kRightShoulder, {"shoulder.R", S::kName}},
+                 {R::kLeftUpperArm, {"upper_arm.L", S::kName}},
+                 {R::kRightUpperArm, {"upper_arm.R", S::kName}},
+                 {R::kLeftLowerArm, {"forearm.L", S::kName}},
+                 {R::kRightLowerArm, {"forearm.R", S::kName}},
+                 {R::kLeftHand, {"hand.L", S::kName}},
+                 {R::kRightHand, {"hand.R", S::kName}}});
+}
+
 // A plain Blender armature, and the eye spellings people use.
 class EyeSpelling : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
 
