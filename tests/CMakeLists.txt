@@ -44,11 +44,35 @@ else()
   message(STATUS "glTF validator not found: the validator tests will skip")
 endif()
 
+# Test support compiled once: derived variants of the third-party models (scaled armature,
+# facing -Z, gltfpack-compressed; tests/support/model_variants.h). Without gltfpack the
+# compressed variants skip; the environment variable ENLIVEN_GLTFPACK overrides it.
+find_program(ENLIVEN_GLTFPACK_EXECUTABLE gltfpack)
+set(_gltfpack "")
+if(ENLIVEN_GLTFPACK_EXECUTABLE)
+  set(_gltfpack "${ENLIVEN_GLTFPACK_EXECUTABLE}")
+endif()
+add_library(enliven_test_support STATIC support/model_variants.cpp)
+target_link_libraries(enliven_test_support PUBLIC glm::glm
+  PRIVATE enliven_warnings nlohmann_json::nlohmann_json)
+target_include_directories(enliven_test_support PRIVATE ${PROJECT_SOURCE_DIR}/animation/src)
+target_compile_definitions(enliven_test_support PRIVATE
+  ENLIVEN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
+  ENLIVEN_GLTFPACK_DEFAULT="${_gltfpack}"
+  ENLIVEN_NODE_DEFAULT="${ENLIVEN_VALIDATOR_NODE}"
+  ENLIVEN_GLTF_VALIDATOR_DEFAULT="${ENLIVEN_VALIDATOR_SCRIPT}"
+  ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT="${ENLIVEN_VALIDATOR_MODULES}")
+
 enliven_test_binary(animation_tests animation enliven_animation)
 # The gltf tests reach the importer/exporter and private helpers of the animation lib.
 target_include_directories(animation_tests PRIVATE ${PROJECT_SOURCE_DIR}/animation/src)
 enliven_test_binary(mood_tests mood enliven_mood)
 enliven_test_binary(bridge_tests bridge enliven)
+foreach(_t animation_tests bridge_tests)
+  if(TARGET ${_t})
+    target_link_libraries(${_t} PRIVATE enliven_test_support)
+  endif()
+endforeach()
 
 add_subdirectory(c_api)
 
