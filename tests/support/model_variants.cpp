@@ -624,6 +624,7 @@ bool ReadSceneNodeRests(const fs::path& path, std::vector<NodeRest>* out, std::s
     NodeRest rest;
     rest.index = static_cast<int>(i);
     rest.name = nodes[i].value("name", std::string());
+    rest.rigid_mesh = nodes[i].contains("mesh") && !nodes[i].contains("skin");
     const glm::mat4 local = LocalMatrix(nodes[i]);
     if (parent_entry >= 0) {
       rest.parent = (*out)[static_cast<size_t>(parent_entry)].index;

@@ -59,6 +59,7 @@ struct NodeRest {
   std::string name;      ///< As in the file, maybe empty.
   int parent = -1;       ///< Node index of the parent, -1 for a scene root.
   glm::mat4 world{1.0f}; ///< Model (scene) space rest matrix.
+  bool rigid_mesh = false;  ///< Has a mesh and no skin (drawn with `world` as it is).
 };
 
 /// Every node reachable from the default scene (scene 0 when none is named), parents first.
