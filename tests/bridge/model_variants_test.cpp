@@ -43,6 +43,9 @@ const std::vector<ModelCase>& Models() {
         "b_RightForeArm_07"}},
       {"DebugRobot", "debug_robot_vrm/debug_robot.vrm",
        {"head", "neck", "upper_arm.L", "upper_arm.R", "lower_arm.L", "lower_arm.R"}},
+      // .gltf inputs: embedded data URIs, and an external .bin.
+      {"SimpleSkin", "SimpleSkin/SimpleSkin.gltf", {}},
+      {"AnimatedMorphSphere", "AnimatedMorphSphere/AnimatedMorphSphere.gltf", {}},
   };
   return models;
 }

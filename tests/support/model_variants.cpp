@@ -398,6 +398,13 @@ int InsertRoot(json* gltf, json node, std::string* error) {
 
 fs::path OutputPath(const std::string& out_name) { return VariantOutputDir() / out_name; }
 
+// A variant of a .gltf stays a .gltf (text): its name says so whatever `out_name` said.
+fs::path OutputPathFor(const Document& doc, const std::string& out_name) {
+  fs::path out = OutputPath(out_name);
+  if (!doc.glb) out.replace_extension(".gltf");
+  return out;
+}
+
 }  // namespace
 
 fs::path VariantOutputDir() {
@@ -544,7 +551,7 @@ std::string MakeScaledVariant(const fs::path& in, float s, const std::string& ou
     RecomputeBounds(&doc, accessor, e);
   }
 
-  const fs::path out = OutputPath(out_name);
+  const fs::path out = OutputPathFor(doc, out_name);
   if (!SaveDocument(std::move(doc), out, error)) return "";
   return out.string();
 }
@@ -556,7 +563,7 @@ std::string MakeFacingBackVariant(const fs::path& in, const std::string& out_nam
   // 180 degrees about +Y: (x, y, z, w) = (0, sin 90, 0, cos 90).
   const json facing_back = {{"name", "FacingBack"}, {"rotation", {0.0, 1.0, 0.0, 0.0}}};
   if (InsertRoot(&doc.gltf, facing_back, error) < 0) return "";
-  const fs::path out = OutputPath(out_name);
+  const fs::path out = OutputPathFor(doc, out_name);
   if (!SaveDocument(std::move(doc), out, error)) return "";
   return out.string();
 }

@@ -31,7 +31,8 @@ std::filesystem::path VariantOutputDir();
 /// their buffers. A .glb/.vrm is written as a .glb; a .gltf as a .gltf whose buffers are
 /// written next to it and whose relative image files are copied there.
 /// @param s  > 0 and finite.
-/// @param out_name file name inside VariantOutputDir(), e.g. "robot_s0.01.glb".
+/// @param out_name file name inside VariantOutputDir(), e.g. "robot_s0.01.glb" (for a .gltf
+///   input the extension becomes .gltf).
 /// @return the written path, or "" with `*error` saying why (a sparse inverse-bind accessor,
 ///   a missing one, a joint below a rigid mesh node... are refused, not guessed).
 std::string MakeScaledVariant(const std::filesystem::path& in, float s,
