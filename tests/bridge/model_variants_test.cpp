@@ -444,5 +444,80 @@ TEST(ModelFk, ScaledVariantsBehaveAsTheOriginal) {
   }
 }
 
+// The facing -Z variant, told its facing, behaves as the original turned 180 degrees: with
+// the attention target turned too, the head ends up at the turned place and turns as far to
+// its left.
+void ExpectFacingBackBehavesTurned(const std::string& original, const std::string& label,
+                                   const char* head_name) {
+  std::string error;
+  const std::string back = MakeFacingBackVariant(original, label + "_back.glb", &error);
+  ASSERT_FALSE(back.empty()) << error;
+  struct Run {
+    std::string path;
+    glm::vec3 forward;  // the model's rest facing in model space
+    glm::vec3 target;
+  };
+  const Run runs[] = {{original, {0, 0, 1}, {1.0f, 1.5f, 2.0f}},
+                      {back, {0, 0, -1}, {-1.0f, 1.5f, -2.0f}}};
+  glm::vec3 head_position[2], head_forward[2];
+  float size = 0.0f;
+  for (int r = 0; r < 2; ++r) {
+    SCOPED_TRACE(runs[r].path);
+    enl_context_desc context_desc{};
+    enl_context* context = nullptr;
+    ASSERT_EQ(enl_context_create(&context_desc, &context), ENL_OK) << enl_last_error();
+    enl_rig rig_handle{};
+    ASSERT_EQ(enl_rig_create_from_file(context, runs[r].path.c_str(), &rig_handle), ENL_OK)
+        << enl_last_error();
+    enl_character_desc desc{};
+    desc.rig = rig_handle;
+    desc.seed = 11;
+    enl_character character{};
+    ASSERT_EQ(enl_character_create(context, &desc, &character), ENL_OK) << enl_last_error();
+    const float forward[3] = {runs[r].forward.x, runs[r].forward.y, runs[r].forward.z};
+    const float up[3] = {0.0f, 1.0f, 0.0f};
+    ASSERT_EQ(enl_character_set_facing(context, character, forward, up), ENL_OK)
+        << enl_last_error();
+    const float target[3] = {runs[r].target.x, runs[r].target.y, runs[r].target.z};
+    ASSERT_EQ(enl_character_set_attention_target(context, character, target), ENL_OK);
+    for (int frame = 0; frame < 180; ++frame)
+      ASSERT_EQ(enl_context_update(context, 1.0f / 60.0f), ENL_OK) << enl_last_error();
+    animation::Rig rig;
+    ASSERT_TRUE(LoadModelRig(runs[r].path, &rig, &error)) << error;
+    if (size == 0.0f) size = ModelSize(rig.RestModelMatrices());
+    const ModelFk fk(std::move(rig), context, character);
+    const std::vector<glm::mat4> solved = fk.Solve();
+    const int32_t head = fk.Bone(head_name);
+    ASSERT_GE(head, 0);
+    head_position[r] = BonePosition(solved, head);
+    head_forward[r] = BoneForward(solved, fk.rig(), head, runs[r].forward);
+    enl_context_destroy(context);
+  }
+  const glm::vec3 mirrored(-head_position[0].x, head_position[0].y, -head_position[0].z);
+  EXPECT_LE(glm::length(head_position[1] - mirrored), 1e-3f * size);
+  const double yaw = YawAboutDeg(head_forward[0], glm::vec3(0, 1, 0), runs[0].forward);
+  EXPECT_GT(yaw, 1.0) << "the head did not turn toward the target at its left";
+  EXPECT_NEAR(YawAboutDeg(head_forward[1], glm::vec3(0, 1, 0), runs[1].forward), yaw, 0.5);
+}
+
+// debug_robot has eye bones: the gaze starts from them, wherever the model faces.
+// DISABLED: fails too (head yaw 15.5 degrees instead of 18.1); the cause is not found yet (the
+// eye-offset one below does not apply to a rig with eye bones). Enable with the fix.
+TEST(ModelFk, DISABLED_FacingBackVariantBehavesTurnedWithEyeBones) {
+  ENLIVEN_ASSETS(dir);
+  ExpectFacingBackBehavesTurned(Asset(dir, "debug_robot_vrm/debug_robot.vrm").string(),
+                                "DebugRobot", "head");
+}
+
+// DISABLED: fails (head yaw 14.8 degrees instead of 21.9, head 0.014 off) because for a rig
+// without eye bones bridge/src/gaze_binding.cpp places the eyes at a model-space offset that
+// assumes the model faces +Z (kEyeFromHeadZ, not turned by enl_character_set_facing), so on a
+// model facing -Z (every VRM 0.x) the gaze starts from behind the head. Enable with the fix.
+TEST(ModelFk, DISABLED_FacingBackVariantBehavesTurnedWithoutEyeBones) {
+  ENLIVEN_ASSETS(dir);
+  ExpectFacingBackBehavesTurned(Asset(dir, "RobotExpressive/RobotExpressive.glb").string(),
+                                "RobotExpressive", "Head");
+}
+
 }  // namespace
 }  // namespace enliven::test
