@@ -104,6 +104,19 @@ std::string CaseName(const ::testing::TestParamInfo<ModelCase>& param) {
   return param.param.label;
 }
 
+// The first node of that name in scene order (RobotExpressive has a bone and a mesh "Head";
+// parents come first, so the bone wins), or nullptr.
+const NodeRest* FindNode(const std::vector<NodeRest>& nodes, const std::string& name) {
+  for (const NodeRest& n : nodes)
+    if (n.name == name) return &n;
+  return nullptr;
+}
+const NodeRest* FindNode(const std::vector<NodeRest>& nodes, int index) {
+  for (const NodeRest& n : nodes)
+    if (n.index == index) return &n;
+  return nullptr;
+}
+
 class ModelVariantTest : public ::testing::TestWithParam<ModelCase> {};
 
 // --- (a) armature scale ---------------------------------------------------------------------
@@ -209,6 +222,68 @@ TEST_P(ScaledVariantTest, KeepsSkinnedAndRigidGeometry) {
   }
 }
 
+// Clips keep moving the same: at every key of every translation channel the animated node is
+// where the original's is (its parent at rest), and every scale key of a rigid mesh node
+// gives it the original's size.
+TEST_P(ScaledVariantTest, KeepsEveryAnimationKey) {
+  ENLIVEN_ASSETS(dir);
+  const std::string original = Asset(dir, GetParam().relative).string();
+  std::string error;
+  std::vector<NodeRest> nodes;
+  ASSERT_TRUE(ReadSceneNodeRests(original, &nodes, &error)) << error;
+  std::vector<glm::mat4> worlds;
+  for (const NodeRest& n : nodes) worlds.push_back(n.world);
+  const float size = ModelSize(worlds);
+  std::vector<ChannelSamples> channels;
+  ASSERT_TRUE(ReadAnimationChannels(original, &channels, &error)) << error;
+
+  for (const float s : {0.01f, 100.0f}) {
+    SCOPED_TRACE("s = " + Fmt(s));
+    const std::string path =
+        MakeScaledVariant(original, s, std::string(GetParam().label) + "_s" + Fmt(s) + ".glb",
+                          &error);
+    ASSERT_FALSE(path.empty()) << error;
+    std::vector<NodeRest> variant_nodes;
+    ASSERT_TRUE(ReadSceneNodeRests(path, &variant_nodes, &error)) << error;
+    std::vector<ChannelSamples> variant_channels;
+    ASSERT_TRUE(ReadAnimationChannels(path, &variant_channels, &error)) << error;
+    ASSERT_EQ(variant_channels.size(), channels.size());
+    size_t checked = 0;
+    for (size_t c = 0; c < channels.size(); ++c) {
+      const ChannelSamples& a = channels[c];
+      const ChannelSamples& b = variant_channels[c];
+      ASSERT_EQ(b.values.size(), a.values.size());
+      const NodeRest* node = FindNode(nodes, a.node);
+      const NodeRest* variant_node = FindNode(variant_nodes, a.node);
+      if (!node || !variant_node) continue;  // not in the scene
+      const NodeRest* parent = FindNode(nodes, node->parent);
+      const NodeRest* variant_parent = FindNode(variant_nodes, variant_node->parent);
+      const glm::mat4 pw = parent ? parent->world : glm::mat4(1.0f);
+      const glm::mat4 vpw = variant_parent ? variant_parent->world : glm::mat4(1.0f);
+      for (size_t k = 0; k + 3 <= a.values.size(); k += 3) {
+        const glm::vec3 va(a.values[k], a.values[k + 1], a.values[k + 2]);
+        const glm::vec3 vb(b.values[k], b.values[k + 1], b.values[k + 2]);
+        if (a.path == "translation") {
+          EXPECT_LE(glm::length(glm::vec3(vpw * glm::vec4(vb, 1.0f)) -
+                                glm::vec3(pw * glm::vec4(va, 1.0f))),
+                    1e-4f * size)
+              << "animation " << a.animation << " node " << a.node << " key " << k / 3;
+          ++checked;
+        } else if (a.path == "scale" && node->rigid_mesh) {
+          for (int axis = 0; axis < 3; ++axis)
+            EXPECT_NEAR(glm::length(glm::vec3(vpw[axis])) * vb[axis],
+                        glm::length(glm::vec3(pw[axis])) * va[axis],
+                        1e-4f * glm::length(glm::vec3(pw[axis])) * std::abs(va[axis]) + 1e-7f)
+                << "animation " << a.animation << " node " << a.node << " key " << k / 3;
+          ++checked;
+        }
+      }
+    }
+    std::printf("[ note ] %s s=%s: %zu translation/scale keys checked\n", GetParam().label,
+                Fmt(s).c_str(), checked);
+  }
+}
+
 TEST_P(ScaledVariantTest, AddsNoValidatorError) {
   ENLIVEN_ASSETS(dir);
   const std::string original = Asset(dir, GetParam().relative).string();
@@ -264,19 +339,6 @@ INSTANTIATE_TEST_SUITE_P(Models, FacingBackVariantTest, ::testing::ValuesIn(Mode
 // --- (c) gltfpack -cc ------------------------------------------------------------------------
 
 class GltfpackVariantTest : public ModelVariantTest {};
-
-// The first node of that name in scene order (RobotExpressive has a bone and a mesh "Head";
-// parents come first, so the bone wins), or nullptr.
-const NodeRest* FindNode(const std::vector<NodeRest>& nodes, const std::string& name) {
-  for (const NodeRest& n : nodes)
-    if (n.name == name) return &n;
-  return nullptr;
-}
-const NodeRest* FindNode(const std::vector<NodeRest>& nodes, int index) {
-  for (const NodeRest& n : nodes)
-    if (n.index == index) return &n;
-  return nullptr;
-}
 
 TEST_P(GltfpackVariantTest, KeepsHeadNeckAndArmBones) {
   ENLIVEN_ASSETS(dir);

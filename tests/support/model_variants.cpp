@@ -690,6 +690,38 @@ bool ReadSkinJoints(const fs::path& path, std::vector<std::vector<int>>* out,
   return true;
 }
 
+bool ReadAnimationChannels(const fs::path& path, std::vector<ChannelSamples>* out,
+                           std::string* error) {
+  Document doc;
+  if (!LoadDocument(path, &doc, error)) return false;
+  out->clear();
+  const json animations = doc.gltf.value("animations", json::array());
+  const json accessors = doc.gltf.value("accessors", json::array());
+  for (size_t a = 0; a < animations.size(); ++a) {
+    const json samplers = animations[a].value("samplers", json::array());
+    for (const json& channel : animations[a].value("channels", json::array())) {
+      const json target = channel.value("target", json::object());
+      const size_t sampler = channel.value("sampler", size_t{0});
+      if (!target.contains("node") || sampler >= samplers.size()) continue;
+      const int output = samplers[sampler].value("output", -1);
+      if (output < 0 || static_cast<size_t>(output) >= accessors.size() ||
+          accessors[static_cast<size_t>(output)].value("componentType", 0) != kComponentFloat)
+        continue;
+      FloatElements e;
+      if (!LocateFloats(&doc, output, &e, error)) return false;
+      ChannelSamples c;
+      c.animation = static_cast<int>(a);
+      c.node = target["node"].get<int>();
+      c.path = target.value("path", std::string());
+      c.components = e.components;
+      c.values.resize(e.components * e.offsets.size());
+      for (size_t i = 0; i < e.offsets.size(); ++i) ReadElement(e, i, &c.values[i * e.components]);
+      out->push_back(std::move(c));
+    }
+  }
+  return true;
+}
+
 ValidatorReport RunGltfValidator(const fs::path& path) {
   ValidatorReport report;
   const std::string node = EnvOr("ENLIVEN_NODE", ENLIVEN_NODE_DEFAULT);

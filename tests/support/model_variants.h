@@ -79,6 +79,22 @@ bool ReadSkinningMatrices(const std::filesystem::path& path,
 bool ReadSkinJoints(const std::filesystem::path& path, std::vector<std::vector<int>>* out,
                     std::string* error);
 
+/// One animation channel's sampled values (the sampler output, all keys; for CUBICSPLINE the
+/// in-tangent, value, out-tangent triples as stored).
+struct ChannelSamples {
+  int animation = -1;
+  int node = -1;
+  std::string path;           ///< "translation", "rotation", "scale" or "weights".
+  size_t components = 0;      ///< Floats per element.
+  std::vector<float> values;  ///< Element after element.
+};
+
+/// Every channel of every animation that targets a node, with its output samples (FLOAT
+/// outputs only; others are left out).
+/// @return false with `*error` when the file cannot be read or an output is sparse/compressed.
+bool ReadAnimationChannels(const std::filesystem::path& path, std::vector<ChannelSamples>* out,
+                           std::string* error);
+
 /// The Khronos glTF Validator's verdict on one file, through tests/tools/validate_gltf.mjs.
 struct ValidatorReport {
   bool ran = false;      ///< False when node or the validator is not configured, or it failed to run.
