@@ -6,10 +6,13 @@
 // rigid geometry unchanged, facing -Z mirrors the model through the Y axis, and gltfpack keeps
 // the bones a character needs. The real-rig tests build on these variants.
 
+#include "support/model_variants.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -17,14 +20,13 @@
 
 #include "support/assets.h"
 #include "support/model_fk.h"
-#include "support/model_variants.h"
 
 namespace enliven::test {
 namespace {
 
 struct ModelCase {
-  const char* label;     // for test names and output files
-  const char* relative;  // inside the assets folder
+  const char* label;                        // for test names and output files
+  const char* relative;                     // inside the assets folder
   std::vector<const char*> head_neck_arms;  // node names gltfpack must keep; empty: unnamed joints
 };
 
@@ -32,16 +34,20 @@ std::ostream& operator<<(std::ostream& os, const ModelCase& m) { return os << m.
 
 const std::vector<ModelCase>& Models() {
   static const std::vector<ModelCase> models = {
-      {"RobotExpressive", "RobotExpressive/RobotExpressive.glb",
+      {"RobotExpressive",
+       "RobotExpressive/RobotExpressive.glb",
        {"Head", "Neck", "UpperArm.L", "UpperArm.R", "LowerArm.L", "LowerArm.R"}},
-      {"Godette", "Godette_vrm/Godette_vrm_v4.vrm",
+      {"Godette",
+       "Godette_vrm/Godette_vrm_v4.vrm",
        {"head_Armature", "neck_Armature", "upper_arm.l_Armature", "upper_arm.r_Armature",
         "lowerarm.l_Armature", "lowerarm.r_Armature"}},
       {"CesiumMan", "CesiumMan/CesiumMan.glb", {}},
-      {"Fox", "Fox/Fox.glb",
+      {"Fox",
+       "Fox/Fox.glb",
        {"b_Head_05", "b_Neck_04", "b_LeftUpperArm_09", "b_RightUpperArm_06", "b_LeftForeArm_010",
         "b_RightForeArm_07"}},
-      {"DebugRobot", "debug_robot_vrm/debug_robot.vrm",
+      {"DebugRobot",
+       "debug_robot_vrm/debug_robot.vrm",
        {"head", "neck", "upper_arm.L", "upper_arm.R", "lower_arm.L", "lower_arm.R"}},
       // .gltf inputs: embedded data URIs, and an external .bin.
       {"SimpleSkin", "SimpleSkin/SimpleSkin.gltf", {}},
@@ -87,7 +93,10 @@ std::set<std::string> ErrorKeys(const std::string& output) {
 
 // The variant has no validator error that the original lacks.
 void ExpectNoNewValidatorErrors(const std::string& original, const std::string& variant) {
-  const ValidatorReport before = RunGltfValidator(original);
+  // The original's report is asked once per run (node starts in about a second).
+  static std::map<std::string, ValidatorReport> originals;
+  if (!originals.count(original)) originals[original] = RunGltfValidator(original);
+  const ValidatorReport& before = originals[original];
   if (!before.ran) {
     std::printf("[ note ] glTF validator not configured: %s not validated\n", variant.c_str());
     return;
@@ -100,9 +109,7 @@ void ExpectNoNewValidatorErrors(const std::string& original, const std::string& 
   EXPECT_LE(after.num_errors, before.num_errors) << after.output.substr(0, 2000);
 }
 
-std::string CaseName(const ::testing::TestParamInfo<ModelCase>& param) {
-  return param.param.label;
-}
+std::string CaseName(const ::testing::TestParamInfo<ModelCase>& param) { return param.param.label; }
 
 // The first node of that name in scene order (RobotExpressive has a bone and a mesh "Head";
 // parents come first, so the bone wins), or nullptr.
@@ -134,9 +141,8 @@ TEST_P(ScaledVariantTest, KeepsEveryBoneWhereItWas) {
 
   for (const float s : {0.01f, 100.0f}) {
     SCOPED_TRACE("s = " + Fmt(s));
-    const std::string path =
-        MakeScaledVariant(original, s, std::string(GetParam().label) + "_s" + Fmt(s) + ".glb",
-                          &error);
+    const std::string path = MakeScaledVariant(
+        original, s, std::string(GetParam().label) + "_s" + Fmt(s) + ".glb", &error);
     ASSERT_FALSE(path.empty()) << error;
     animation::Rig variant;
     ASSERT_TRUE(LoadModelRig(path, &variant, &error)) << error;
@@ -157,8 +163,8 @@ TEST_P(ScaledVariantTest, KeepsEveryBoneWhereItWas) {
       const glm::vec3 p = glm::vec3(rest[b][3]);
       const glm::vec3 q = glm::vec3(variant_rest[static_cast<size_t>(v)][3]);
       EXPECT_LE(glm::length(p - q), tolerance)
-          << name << " moved from (" << p.x << ", " << p.y << ", " << p.z << ") to (" << q.x
-          << ", " << q.y << ", " << q.z << ")";
+          << name << " moved from (" << p.x << ", " << p.y << ", " << p.z << ") to (" << q.x << ", "
+          << q.y << ", " << q.z << ")";
     }
   }
 }
@@ -177,9 +183,8 @@ TEST_P(ScaledVariantTest, KeepsSkinnedAndRigidGeometry) {
 
   for (const float s : {0.01f, 100.0f}) {
     SCOPED_TRACE("s = " + Fmt(s));
-    const std::string path =
-        MakeScaledVariant(original, s, std::string(GetParam().label) + "_s" + Fmt(s) + ".glb",
-                          &error);
+    const std::string path = MakeScaledVariant(
+        original, s, std::string(GetParam().label) + "_s" + Fmt(s) + ".glb", &error);
     ASSERT_FALSE(path.empty()) << error;
 
     // Skinning matrices (joint world * IBM): the skinned mesh is where it was, at its size.
@@ -239,9 +244,8 @@ TEST_P(ScaledVariantTest, KeepsEveryAnimationKey) {
 
   for (const float s : {0.01f, 100.0f}) {
     SCOPED_TRACE("s = " + Fmt(s));
-    const std::string path =
-        MakeScaledVariant(original, s, std::string(GetParam().label) + "_s" + Fmt(s) + ".glb",
-                          &error);
+    const std::string path = MakeScaledVariant(
+        original, s, std::string(GetParam().label) + "_s" + Fmt(s) + ".glb", &error);
     ASSERT_FALSE(path.empty()) << error;
     std::vector<NodeRest> variant_nodes;
     ASSERT_TRUE(ReadSceneNodeRests(path, &variant_nodes, &error)) << error;
@@ -290,16 +294,14 @@ TEST_P(ScaledVariantTest, AddsNoValidatorError) {
   std::string error;
   for (const float s : {0.01f, 100.0f}) {
     SCOPED_TRACE("s = " + Fmt(s));
-    const std::string path =
-        MakeScaledVariant(original, s, std::string(GetParam().label) + "_s" + Fmt(s) + ".glb",
-                          &error);
+    const std::string path = MakeScaledVariant(
+        original, s, std::string(GetParam().label) + "_s" + Fmt(s) + ".glb", &error);
     ASSERT_FALSE(path.empty()) << error;
     ExpectNoNewValidatorErrors(original, path);
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, ScaledVariantTest, ::testing::ValuesIn(Models()),
-                         CaseName);
+INSTANTIATE_TEST_SUITE_P(Models, ScaledVariantTest, ::testing::ValuesIn(Models()), CaseName);
 
 // --- (b) facing -Z ---------------------------------------------------------------------------
 
@@ -333,8 +335,7 @@ TEST_P(FacingBackVariantTest, MirrorsEveryBoneThroughTheYAxis) {
   ExpectNoNewValidatorErrors(original, path);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, FacingBackVariantTest, ::testing::ValuesIn(Models()),
-                         CaseName);
+INSTANTIATE_TEST_SUITE_P(Models, FacingBackVariantTest, ::testing::ValuesIn(Models()), CaseName);
 
 // --- (c) gltfpack -cc ------------------------------------------------------------------------
 
@@ -365,8 +366,8 @@ TEST_P(GltfpackVariantTest, KeepsHeadNeckAndArmBones) {
     std::string dropped;
     for (const NodeRest& n : nodes)
       if (!n.name.empty() && !FindNode(packed, n.name)) dropped += " " + n.name;
-    std::printf("[ note ] %s gltfpack %s: %zu -> %zu scene nodes; dropped:%s\n",
-                GetParam().label, options.c_str(), nodes.size(), packed.size(),
+    std::printf("[ note ] %s gltfpack %s: %zu -> %zu scene nodes; dropped:%s\n", GetParam().label,
+                options.c_str(), nodes.size(), packed.size(),
                 dropped.empty() ? " none" : dropped.c_str());
 
     for (const char* name : GetParam().head_neck_arms) {
@@ -389,8 +390,7 @@ TEST_P(GltfpackVariantTest, KeepsHeadNeckAndArmBones) {
         const NodeRest* before = FindNode(nodes, joints[k][j]);
         const NodeRest* after = FindNode(packed, packed_joints[k][j]);
         ASSERT_TRUE(before && after) << "skin " << k << " joint " << j << " is not in the scene";
-        EXPECT_LE(glm::length(glm::vec3(after->world[3]) - glm::vec3(before->world[3])),
-                  tolerance)
+        EXPECT_LE(glm::length(glm::vec3(after->world[3]) - glm::vec3(before->world[3])), tolerance)
             << "skin " << k << " joint " << j << " " << before->name;
       }
     }
@@ -412,8 +412,7 @@ TEST_P(GltfpackVariantTest, KeepsHeadNeckAndArmBones) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, GltfpackVariantTest, ::testing::ValuesIn(Models()),
-                         CaseName);
+INSTANTIATE_TEST_SUITE_P(Models, GltfpackVariantTest, ::testing::ValuesIn(Models()), CaseName);
 
 // --- model_fk.h through the C API ------------------------------------------------------------
 
@@ -445,8 +444,7 @@ TEST(ModelFk, RestPoseIsTheRigsRest) {
   const std::vector<glm::mat4> solved = fk.Solve();
   ASSERT_EQ(solved.size(), rest.size());
   for (size_t b = 0; b < rest.size(); ++b)
-    EXPECT_LE(glm::length(BonePosition(solved, static_cast<int32_t>(b)) -
-                          glm::vec3(rest[b][3])),
+    EXPECT_LE(glm::length(BonePosition(solved, static_cast<int32_t>(b)) - glm::vec3(rest[b][3])),
               tolerance)
         << rig.bones()[b].name;
   const int32_t head = fk.Bone("Head");

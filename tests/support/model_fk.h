@@ -10,15 +10,14 @@
 
 #include <cmath>
 #include <cstdint>
-#include <string>
-#include <string_view>
-#include <vector>
-
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "enliven/animation/gltf_io.h"
 #include "enliven/animation/rig.h"

@@ -9,17 +9,16 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <iterator>
-#include <map>
-#include <span>
-#include <sstream>
-#include <system_error>
-
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/gtx/matrix_decompose.hpp>
+#include <iterator>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <span>
+#include <sstream>
+#include <system_error>
 
 #include "gltf_glb.h"
 
@@ -67,7 +66,8 @@ bool ReadBytes(const fs::path& path, std::vector<uint8_t>* out, std::string* err
 
 bool WriteBytes(const fs::path& path, std::span<const uint8_t> bytes, std::string* error) {
   std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  file.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  file.write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
   if (!file) {
     *error = "cannot write " + path.string();
     return false;
@@ -81,13 +81,20 @@ bool DecodeBase64(std::string_view text, std::vector<uint8_t>* out) {
   int bits = 0;
   for (const char c : text) {
     int v;
-    if (c >= 'A' && c <= 'Z') v = c - 'A';
-    else if (c >= 'a' && c <= 'z') v = c - 'a' + 26;
-    else if (c >= '0' && c <= '9') v = c - '0' + 52;
-    else if (c == '+') v = 62;
-    else if (c == '/') v = 63;
-    else if (c == '=') break;
-    else return false;
+    if (c >= 'A' && c <= 'Z')
+      v = c - 'A';
+    else if (c >= 'a' && c <= 'z')
+      v = c - 'a' + 26;
+    else if (c >= '0' && c <= '9')
+      v = c - '0' + 52;
+    else if (c == '+')
+      v = 62;
+    else if (c == '/')
+      v = 63;
+    else if (c == '=')
+      break;
+    else
+      return false;
     accumulator = (accumulator << 6) | static_cast<uint32_t>(v);
     bits += 6;
     if (bits >= 8) {
@@ -165,7 +172,8 @@ bool LoadDocument(const fs::path& path, Document* doc, std::string* error) {
       const size_t comma = uri.find(',');
       if (comma == std::string::npos || uri.find(";base64", 0) > comma ||
           !DecodeBase64(std::string_view(uri).substr(comma + 1), &data)) {
-        *error = path.string() + ": buffer " + std::to_string(i) + " has a data URI that is not base64";
+        *error =
+            path.string() + ": buffer " + std::to_string(i) + " has a data URI that is not base64";
         return false;
       }
     } else if (!ReadBytes(doc->dir / uri, &data, error)) {  // percent-escapes are not decoded
@@ -288,11 +296,12 @@ bool LocateFloats(Document* doc, int accessor_index, FloatElements* out, std::st
   out->buffer = &doc->buffers[buffer_index];
   const size_t element = out->components * sizeof(float);
   const size_t stride = view.value("byteStride", element);
-  const size_t begin = view.value("byteOffset", size_t{0}) + accessor.value("byteOffset", size_t{0});
+  const size_t begin =
+      view.value("byteOffset", size_t{0}) + accessor.value("byteOffset", size_t{0});
   const size_t count = accessor.value("count", size_t{0});
   const size_t view_end = view.value("byteOffset", size_t{0}) + view.value("byteLength", size_t{0});
-  if (count > 0 && (begin + (count - 1) * stride + element > view_end ||
-                    view_end > out->buffer->size())) {
+  if (count > 0 &&
+      (begin + (count - 1) * stride + element > view_end || view_end > out->buffer->size())) {
     *error = what + " runs past its bufferView or buffer";
     return false;
   }
@@ -434,7 +443,8 @@ std::string MakeScaledVariant(const fs::path& in, float s, const std::string& ou
   // node takes 1/s and so stops it for its subtree).
   std::vector<bool> enters_scaled(n, false), carries(n, false), rigid(n, false), seen(n, false);
   std::vector<size_t> stack;
-  for (const json& child : nodes[static_cast<size_t>(root)]["children"]) stack.push_back(child.get<size_t>());
+  for (const json& child : nodes[static_cast<size_t>(root)]["children"])
+    stack.push_back(child.get<size_t>());
   for (size_t c : stack) enters_scaled[c] = true;
   seen[static_cast<size_t>(root)] = true;
   while (!stack.empty()) {
@@ -593,15 +603,15 @@ std::string MakeGltfpackVariant(const fs::path& in, const std::string& options,
   fs::remove(out, ec);
   const fs::path log = VariantOutputDir() / (out.stem().string() + ".gltfpack.log");
   const std::string command = Quoted(gltfpack) + " -i " + Quoted(input.string()) + " -o " +
-                              Quoted(out.string()) + " " + options + " > " +
-                              Quoted(log.string()) + " 2>&1";
+                              Quoted(out.string()) + " " + options + " > " + Quoted(log.string()) +
+                              " 2>&1";
   const int status = std::system(command.c_str());
   if (status != 0 || !fs::is_regular_file(out)) {
     std::ifstream file(log);
     std::stringstream text;
     text << file.rdbuf();
-    *error = "gltfpack failed (status " + std::to_string(status) + "): " + command + "\n" +
-             text.str();
+    *error =
+        "gltfpack failed (status " + std::to_string(status) + "): " + command + "\n" + text.str();
     return "";
   }
   return out.string();
@@ -622,7 +632,8 @@ bool ReadSceneNodeRests(const fs::path& path, std::vector<NodeRest>* out, std::s
   // (node, index of the parent's entry in `out`)
   std::vector<std::pair<size_t, int>> stack;
   const json& roots = gltf["scenes"][static_cast<size_t>(scene)]["nodes"];
-  for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.emplace_back(it->get<size_t>(), -1);
+  for (auto it = roots.rbegin(); it != roots.rend(); ++it)
+    stack.emplace_back(it->get<size_t>(), -1);
   while (!stack.empty()) {
     const auto [i, parent_entry] = stack.back();
     stack.pop_back();
@@ -679,8 +690,7 @@ bool ReadSkinningMatrices(const fs::path& path, std::vector<std::vector<glm::mat
   return true;
 }
 
-bool ReadSkinJoints(const fs::path& path, std::vector<std::vector<int>>* out,
-                    std::string* error) {
+bool ReadSkinJoints(const fs::path& path, std::vector<std::vector<int>>* out, std::string* error) {
   json gltf;
   bool is_glb = false;
   if (!ReadContainer(path, &gltf, nullptr, &is_glb, error)) return false;

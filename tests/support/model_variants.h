@@ -11,10 +11,9 @@
 // Offline test code: it parses the file's JSON with nlohmann-json inside the .cpp.
 
 #include <filesystem>
+#include <glm/mat4x4.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/mat4x4.hpp>
 
 namespace enliven::test {
 
@@ -35,8 +34,8 @@ std::filesystem::path VariantOutputDir();
 ///   input the extension becomes .gltf).
 /// @return the written path, or "" with `*error` saying why (a sparse inverse-bind accessor,
 ///   a missing one, a joint below a rigid mesh node... are refused, not guessed).
-std::string MakeScaledVariant(const std::filesystem::path& in, float s,
-                              const std::string& out_name, std::string* error);
+std::string MakeScaledVariant(const std::filesystem::path& in, float s, const std::string& out_name,
+                              std::string* error);
 
 /// Inserts a root node "FacingBack" rotated 180 degrees about +Y above the default scene's
 /// root nodes: every node's world position (x, y, z) becomes (-x, y, -z).
@@ -56,10 +55,10 @@ std::string MakeGltfpackVariant(const std::filesystem::path& in, const std::stri
 /// One node of a file's default scene at rest, read from the JSON alone (so it works on
 /// files the importer refuses, such as meshopt-compressed ones).
 struct NodeRest {
-  int index = -1;        ///< Node index in the file.
-  std::string name;      ///< As in the file, maybe empty.
-  int parent = -1;       ///< Node index of the parent, -1 for a scene root.
-  glm::mat4 world{1.0f}; ///< Model (scene) space rest matrix.
+  int index = -1;           ///< Node index in the file.
+  std::string name;         ///< As in the file, maybe empty.
+  int parent = -1;          ///< Node index of the parent, -1 for a scene root.
+  glm::mat4 world{1.0f};    ///< Model (scene) space rest matrix.
   bool rigid_mesh = false;  ///< Has a mesh and no skin (drawn with `world` as it is).
 };
 
@@ -97,9 +96,9 @@ bool ReadAnimationChannels(const std::filesystem::path& path, std::vector<Channe
 
 /// The Khronos glTF Validator's verdict on one file, through tests/tools/validate_gltf.mjs.
 struct ValidatorReport {
-  bool ran = false;      ///< False when node or the validator is not configured, or it failed to run.
-  int num_errors = -1;   ///< From the summary line.
-  std::string output;    ///< The script's output (the summary and one line per error).
+  bool ran = false;  ///< False when node or the validator is not configured, or it failed to run.
+  int num_errors = -1;  ///< From the summary line.
+  std::string output;   ///< The script's output (the summary and one line per error).
 };
 
 /// Runs the validator on `path`. The environment variables ENLIVEN_NODE, ENLIVEN_GLTF_VALIDATOR
