@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -125,6 +126,48 @@ const NodeRest* FindNode(const std::vector<NodeRest>& nodes, int index) {
 }
 
 class ModelVariantTest : public ::testing::TestWithParam<ModelCase> {};
+
+// --- invalid inputs --------------------------------------------------------------------------
+
+TEST(ModelVariants, RefuseANonPositiveOrNonFiniteScale) {
+  ENLIVEN_ASSETS(dir);
+  const std::string original = Asset(dir, "Fox/Fox.glb").string();
+  for (const float s : {0.0f, -1.0f, std::numeric_limits<float>::quiet_NaN(),
+                        std::numeric_limits<float>::infinity()}) {
+    std::string error;
+    EXPECT_EQ(MakeScaledVariant(original, s, "bad_scale.glb", &error), "") << s;
+    EXPECT_NE(error.find("scale"), std::string::npos) << error;
+  }
+}
+
+TEST(ModelVariants, RefuseAMissingFile) {
+  std::string error;
+  EXPECT_EQ(MakeScaledVariant("no_such_model.glb", 0.01f, "missing.glb", &error), "");
+  EXPECT_NE(error.find("no_such_model.glb"), std::string::npos) << error;
+  error.clear();
+  EXPECT_EQ(MakeFacingBackVariant("no_such_model.glb", "missing.glb", &error), "");
+  EXPECT_NE(error.find("no_such_model.glb"), std::string::npos) << error;
+}
+
+TEST(ModelVariants, RefuseAFileThatAlreadyHasTheRootsName) {
+  ENLIVEN_ASSETS(dir);
+  std::string error;
+  const std::string once =
+      MakeFacingBackVariant(Asset(dir, "Fox/Fox.glb").string(), "fox_back_once.glb", &error);
+  ASSERT_FALSE(once.empty()) << error;
+  EXPECT_EQ(MakeFacingBackVariant(once, "fox_back_twice.glb", &error), "");
+  EXPECT_NE(error.find("FacingBack"), std::string::npos) << error;
+}
+
+TEST(ModelVariants, ReportAFailingGltfpack) {
+  ENLIVEN_ASSETS(dir);
+  if (GltfpackExecutable().empty()) GTEST_SKIP() << "gltfpack not found";
+  std::string error;
+  EXPECT_EQ(MakeGltfpackVariant(Asset(dir, "Fox/Fox.glb").string(), "-no-such-option",
+                                "fox_bad_option.glb", &error),
+            "");
+  EXPECT_NE(error.find("gltfpack failed"), std::string::npos) << error;
+}
 
 // --- (a) armature scale ---------------------------------------------------------------------
 
