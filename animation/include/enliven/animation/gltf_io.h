@@ -41,4 +41,23 @@ bool WriteGlbFile(const Rig& rig, const Recording* recording, const std::string&
 bool WriteGlbMemory(const Rig& rig, const Recording* recording, std::vector<uint8_t>* out,
                     std::string* error);
 
+/// Bakes `recording` onto the file `rig` was loaded from (rig.source().path): writes that
+/// model as a binary glTF with one animation added, named "Enliven" (or "Enliven 2" ... when
+/// the name is taken), whose LINEAR channels carry the translation, rotation and scale of
+/// every recorded bone that came from a node, and the weights of every node in
+/// rig.source().morph_meshes (all of its targets; a target the rig does not drive keeps the
+/// mesh's default weight). Everything else the file holds (meshes, materials, textures,
+/// skins, extensions, extras, animations) is kept as written; the only other edits are
+/// those a valid animated .glb needs: an animated node's `matrix` becomes the same
+/// translation, rotation and scale, external buffers and images (a .gltf's .bin and
+/// textures) are embedded, and buffer 0 becomes the BIN chunk that also holds the animation
+/// data (a meshopt fallback buffer 0 stays empty, and the animation gets a buffer of its
+/// own). With no frames, or nothing to animate, the model is written without an animation.
+/// Returns false with a message on any failure (unreadable source, a source that no longer
+/// matches the rig, an invalid recording); never throws.
+bool WriteAnimatedSourceGlb(const Rig& rig, const Recording& recording,
+                            const std::string& out_path, std::string* error);
+bool WriteAnimatedSourceGlbMemory(const Rig& rig, const Recording& recording,
+                                  std::vector<uint8_t>* out, std::string* error);
+
 }  // namespace enliven::animation
