@@ -83,13 +83,20 @@ enl_result enl_recorder_write_glb(const enl_recorder* recorder, const char* path
   ENL_TRY(CheckPointer(recorder, "recorder", fn));
   ENL_TRY(CheckPointer(path, "path", fn));
   const auto& rig = recorder->rig->rig;
-  if (!rig.mesh())
-    return Fail(ENL_ERROR_UNSUPPORTED, "%s: rig '%s' carries no mesh to bake", fn,
-                rig.name().c_str());
+  // The built-in rig carries its own mesh; a rig read from a file is baked back onto that
+  // file, so the user watches the recording on their own character.
+  if (!rig.mesh() && rig.source().path.empty())
+    return Fail(ENL_ERROR_UNSUPPORTED,
+                "%s: rig '%s' carries no mesh and was not loaded from a file, so there is "
+                "no model to bake onto",
+                fn, rig.name().c_str());
   try {
     std::string error;
-    if (!enliven::animation::WriteGlbFile(rig, &recorder->recording, path, &error))
-      return Fail(ENL_ERROR_IO, "%s: %s", fn, error.c_str());
+    const bool written =
+        rig.mesh()
+            ? enliven::animation::WriteGlbFile(rig, &recorder->recording, path, &error)
+            : enliven::animation::WriteAnimatedSourceGlb(rig, recorder->recording, path, &error);
+    if (!written) return Fail(ENL_ERROR_IO, "%s: %s", fn, error.c_str());
   } catch (const std::bad_alloc&) {
     return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
   }

@@ -769,11 +769,18 @@ ENL_API enl_result enl_recorder_capture(enl_recorder* recorder);
 ENL_API enl_result enl_recorder_get_frame_count(const enl_recorder* recorder,
                                                 uint32_t* out_count);
 
-/** Writes the recording as an animated binary glTF (.glb): the rig's mesh, skeleton and
- * morph targets, and one animation whose channels carry the morph weights and the driven
- * bones' transforms. The rig must carry geometry (the built-in one does).
- * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_UNSUPPORTED (rig without mesh),
- *   ENL_ERROR_IO. */
+/** Writes the recording as an animated binary glTF (.glb) at `path` (always a .glb,
+ * whatever the extension). For the built-in rig: its mesh, skeleton and morph targets, and
+ * one animation whose channels carry the morph weights and the driven bones' transforms.
+ * For a rig from enl_rig_create_from_file: the file it was read from, with its meshes,
+ * materials, textures, skins, extensions (VRM ...) and animations kept, and one animation
+ * added (named "Enliven", or "Enliven 2" ... if taken) carrying the driven bones'
+ * transforms and the weights of every mesh with morph targets. That file must still be
+ * where it was and unchanged; a .gltf's external buffers and images are embedded. Reads
+ * the source file and allocates on the global heap; call from one thread per recorder.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_UNSUPPORTED (a rig with neither a
+ *   mesh nor a source file), ENL_ERROR_IO (the source cannot be read or no longer matches
+ *   the rig, the output cannot be written), ENL_ERROR_OUT_OF_MEMORY. */
 ENL_API enl_result enl_recorder_write_glb(const enl_recorder* recorder, const char* path);
 
 /** Destroys a recorder. NULL is a no-op. Destroy recorders before their context. */
