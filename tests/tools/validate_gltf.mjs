@@ -13,6 +13,9 @@
 //   3. NODE_PATH and node's usual lookup from this script's folder.
 // Install it with: npm install --no-save --no-package-lock gltf-validator@2.0.0-dev.3.10
 // (in DIR, e.g. build/tools). --verbose also lists warnings, infos and hints.
+// --json prints instead one line of JSON, {"numErrors": N, "errorCodes": [...]} (the codes
+// of the errors, sorted, each once), and exits 0 whenever the validator ran: for callers
+// that compare two reports (a bake must add no error its source did not have).
 
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
@@ -20,12 +23,13 @@ import path from 'node:path';
 
 function usage(message) {
   if (message) console.error(`validate_gltf: ${message}`);
-  console.error('usage: node validate_gltf.mjs [--modules DIR] [--verbose] FILE');
+  console.error('usage: node validate_gltf.mjs [--modules DIR] [--verbose] [--json] FILE');
   process.exit(2);
 }
 
 let modulesDir = process.env.ENLIVEN_GLTF_VALIDATOR_MODULES || '';
 let verbose = false;
+let jsonOutput = false;
 let file = '';
 const args = process.argv.slice(2);
 for (let i = 0; i < args.length; ++i) {
@@ -34,6 +38,8 @@ for (let i = 0; i < args.length; ++i) {
     modulesDir = args[++i];
   } else if (args[i] === '--verbose') {
     verbose = true;
+  } else if (args[i] === '--json') {
+    jsonOutput = true;
   } else if (args[i].startsWith('--')) {
     usage(`unknown option ${args[i]}`);
   } else if (!file) {
@@ -86,6 +92,11 @@ try {
 }
 
 const issues = report.issues;
+if (jsonOutput) {
+  const codes = [...new Set(issues.messages.filter((m) => m.severity === 0).map((m) => m.code))];
+  console.log(JSON.stringify({ numErrors: issues.numErrors, errorCodes: codes.sort() }));
+  process.exit(0);
+}
 console.log(`${file}: validator ${report.validatorVersion}: ` +
             `numErrors ${issues.numErrors}, numWarnings ${issues.numWarnings}, ` +
             `numInfos ${issues.numInfos}, numHints ${issues.numHints}`);
