@@ -19,7 +19,10 @@ function(enliven_test_binary name dir lib)
     # variables of the same names without _DEFAULT override them.
     ENLIVEN_NODE_DEFAULT="${ENLIVEN_VALIDATOR_NODE}"
     ENLIVEN_GLTF_VALIDATOR_DEFAULT="${ENLIVEN_VALIDATOR_SCRIPT}"
-    ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT="${ENLIVEN_VALIDATOR_MODULES}")
+    ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT="${ENLIVEN_VALIDATOR_MODULES}"
+    # gltfpack (Debian package gltfpack) makes a meshopt-compressed model for the bake
+    # test; "" when it is missing, and that test skips.
+    ENLIVEN_GLTFPACK_DEFAULT="${ENLIVEN_GLTFPACK}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -42,6 +45,12 @@ if(ENLIVEN_NODE_EXECUTABLE AND EXISTS "${ENLIVEN_GLTF_VALIDATOR_MODULES}/node_mo
   set(ENLIVEN_VALIDATOR_MODULES "${ENLIVEN_GLTF_VALIDATOR_MODULES}")
 else()
   message(STATUS "glTF validator not found: the validator tests will skip")
+endif()
+
+find_program(ENLIVEN_GLTFPACK_EXECUTABLE gltfpack)
+set(ENLIVEN_GLTFPACK "")
+if(ENLIVEN_GLTFPACK_EXECUTABLE)
+  set(ENLIVEN_GLTFPACK "${ENLIVEN_GLTFPACK_EXECUTABLE}")
 endif()
 
 enliven_test_binary(animation_tests animation enliven_animation)
