@@ -489,5 +489,51 @@ TEST(GltfAnimateEdits, MatrixNodeAndTakenName) {
   EXPECT_EQ(p.doc["buffers"][0]["byteLength"].get<size_t>(), p.bin.size());
 }
 
+// A .gltf whose buffer 0 is an empty meshopt fallback (it must stay empty), with an external
+// buffer and an external image (a %20 in its URI): the output is one self-contained .glb.
+TEST(GltfAnimateEdits, EmbedsExternalFilesAndSparesAFallbackBuffer0) {
+  const fs::path dir = fs::path(ENLIVEN_TEST_OUTPUT_DIR) / "gltf_animate_external";
+  fs::create_directories(dir);
+  std::ofstream(dir / "data.bin", std::ios::binary)
+      << std::string("\x01\x02\x03\x04\x05\x06\x07\x08");
+  std::ofstream(dir / "my tex.png", std::ios::binary) << "PNGDATA";
+  const json fallback = {{"byteLength", 8},
+                         {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}};
+  const json doc = {{"asset", {{"version", "2.0"}}},
+                    {"extensionsUsed", {"EXT_meshopt_compression"}},
+                    {"nodes", json::array({{{"name", "root"}}})},
+                    {"buffers", json::array({fallback, {{"byteLength", 8}, {"uri", "data.bin"}}})},
+                    {"images", json::array({{{"uri", "my%20tex.png"}}})}};
+  const fs::path path = dir / "source.gltf";
+  std::ofstream(path) << doc.dump();
+
+  RigDesc desc;
+  desc.bones = {Bone{"root", -1, {}, 0}};
+  desc.source.path = path.string();
+  Rig rig;
+  std::string error;
+  ASSERT_TRUE(Rig::Build(desc, &rig, &error)) << error;
+  Recording rec;
+  rec.bones = {0};
+  rec.times = {0.0f, 1.0f};
+  rec.transforms = {Transform{}, Transform{}};
+  const std::string out = (dir / "baked.glb").string();
+  ASSERT_TRUE(WriteAnimatedSourceGlb(rig, rec, out, &error)) << error;
+
+  const Parsed p = Parse(out);
+  EXPECT_TRUE(p.bin.empty()) << "buffer 0 is the fallback; there must be no BIN chunk";
+  ASSERT_EQ(Count(p.doc, "buffers"), 3u);
+  EXPECT_EQ(p.doc["buffers"][0], fallback);
+  EXPECT_EQ(p.doc["buffers"][1]["uri"], "data:application/octet-stream;base64,AQIDBAUGBwg=");
+  EXPECT_EQ(p.doc["images"][0]["uri"], "data:image/png;base64,UE5HREFUQQ==");
+  const json& animation_buffer = p.doc["buffers"][2];
+  EXPECT_EQ(
+      animation_buffer["uri"].get<std::string>().rfind("data:application/octet-stream;base64,", 0),
+      0u);
+  // Times, translations, rotations, scales: (1 + 3 + 4 + 3) floats x 2 frames.
+  EXPECT_EQ(animation_buffer["byteLength"], 2 * 11 * sizeof(float));
+  for (const json& view : p.doc["bufferViews"]) EXPECT_EQ(view["buffer"], 2);
+}
+
 }  // namespace
 }  // namespace enliven::animation
