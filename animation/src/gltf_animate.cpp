@@ -189,8 +189,63 @@ size_t ArraySize(const Json& doc, const char* key) {
   return it != doc.end() && it->is_array() ? it->size() : 0;
 }
 
-// Makes the output self-contained: a .glb may carry only buffer 0 in its BIN chunk, and
-// external files would not travel with it, so every other URI becomes a data URI.
+// Moves the data of every other buffer that has a URI into buffer 0, the BIN chunk: a data
+// URI in a GLB is legal but draws a validator warning (DATA_URI_GLB), and one chunk is what
+// a .glb is for. Buffer views (and meshopt's compressed views) are re-pointed; buffers
+// without a URI (meshopt fallbacks) stay, renumbered.
+void MergeBuffersIntoBin(Json& doc, const std::filesystem::path& base_dir, Sink* sink) {
+  Json& buffers = doc["buffers"];
+  constexpr size_t kNotMerged = static_cast<size_t>(-1);
+  std::vector<size_t> new_index(buffers.size(), kNotMerged);
+  std::vector<size_t> base(buffers.size(), 0);
+  Json kept = Json::array({buffers[0]});
+  new_index[0] = 0;
+  for (size_t i = 1; i < buffers.size(); ++i) {
+    const Json& buffer = buffers[i];
+    const auto uri = buffer.find("uri");
+    if (uri == buffer.end() || !uri->is_string()) {
+      new_index[i] = kept.size();
+      kept.push_back(buffer);
+      continue;
+    }
+    std::vector<uint8_t> bytes = LoadUri(uri->get<std::string>(), base_dir);
+    // A short buffer stays short to its views: they must not read the next buffer's data.
+    const size_t declared = buffer.value("byteLength", size_t{0});
+    if (bytes.size() < declared) bytes.resize(declared, 0);
+    // 16 keeps every offset's alignment modulo 4, all that glTF asks (its largest component
+    // is 4 bytes), with room to spare.
+    while (sink->bytes.size() % 16 != 0) sink->bytes.push_back(0);
+    new_index[i] = 0;
+    base[i] = sink->bytes.size();
+    sink->bytes.insert(sink->bytes.end(), bytes.begin(), bytes.end());
+  }
+  if (kept.size() == buffers.size()) return;
+  auto repoint = [&](Json& ref) {
+    const auto it = ref.find("buffer");
+    if (it == ref.end() || !it->is_number_unsigned() || it->get<size_t>() >= buffers.size()) return;
+    const size_t old = it->get<size_t>();
+    *it = new_index[old];  // before byteOffset is added, which may move `it`
+    if (base[old] != 0) ref["byteOffset"] = ref.value("byteOffset", size_t{0}) + base[old];
+  };
+  if (ArraySize(doc, "bufferViews") > 0) {
+    for (Json& view : doc["bufferViews"]) {
+      if (!view.is_object()) continue;
+      repoint(view);
+      const auto ext = view.find("extensions");
+      if (ext != view.end() && ext->is_object()) {
+        const auto meshopt = ext->find("EXT_meshopt_compression");
+        if (meshopt != ext->end() && meshopt->is_object()) repoint(*meshopt);
+      }
+    }
+  }
+  buffers[0]["byteLength"] = sink->bytes.size();
+  kept[0] = buffers[0];
+  buffers = std::move(kept);
+}
+
+// Makes the output self-contained: external files would not travel with a .glb, so buffer
+// 0 becomes the BIN chunk, other buffers move into it, and images become data URIs. When
+// buffer 0 cannot be the BIN chunk (a meshopt fallback), buffers become data URIs instead.
 Sink EmbedResources(Source* s, const std::filesystem::path& base_dir) {
   Json& doc = s->doc;
   Sink sink;
@@ -218,10 +273,12 @@ Sink EmbedResources(Source* s, const std::filesystem::path& base_dir) {
       }
       continue;
     }
-    if (has_uri && !IsDataUri(uri->get_ref<const std::string&>()))
+    // With buffer 0 as the BIN chunk the other buffers move into it below instead.
+    if (!sink.is_bin_chunk && has_uri && !IsDataUri(uri->get_ref<const std::string&>()))
       *uri = "data:application/octet-stream;base64," +
              Base64Encode(LoadUri(uri->get<std::string>(), base_dir));
   }
+  if (sink.is_bin_chunk) MergeBuffersIntoBin(doc, base_dir, &sink);
   if (ArraySize(doc, "images") > 0) {
     for (Json& image : doc["images"]) {
       if (!image.is_object()) continue;

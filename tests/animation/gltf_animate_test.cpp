@@ -283,6 +283,9 @@ void CheckBake(const Rig& rig, const fs::path& input, const std::string& label, 
   for (const char* key : {"meshes", "materials", "textures", "samplers", "skins", "scenes",
                           "extensions", "extensionsUsed", "extensionsRequired", "extras", "asset"})
     EXPECT_EQ(after.doc.value(key, json()), before.doc.value(key, json())) << key << " changed";
+  // One .glb: every buffer's data in the BIN chunk (buffer 0), bar empty meshopt fallbacks.
+  for (size_t i = 1; i < Count(after.doc, "buffers"); ++i)
+    EXPECT_FALSE(after.doc["buffers"][i].contains("uri")) << "buffer " << i << " not merged";
   const size_t old_animations = Count(before.doc, "animations");
   ASSERT_EQ(Count(after.doc, "animations"), old_animations + 1);
   for (size_t a = 0; a < old_animations; ++a)

@@ -49,10 +49,12 @@ bool WriteGlbMemory(const Rig& rig, const Recording* recording, std::vector<uint
 /// mesh's default weight). Everything else the file holds (meshes, materials, textures,
 /// skins, extensions, extras, animations) is kept as written; the only other edits are
 /// those a valid animated .glb needs: an animated node's `matrix` becomes the same
-/// translation, rotation and scale, external buffers and images (a .gltf's .bin and
-/// textures) are embedded, and buffer 0 becomes the BIN chunk that also holds the animation
-/// data (a meshopt fallback buffer 0 stays empty, and the animation gets a buffer of its
-/// own). With no frames, or nothing to animate, the model is written without an animation.
+/// translation, rotation and scale, and the result is one self-contained .glb: buffer 0
+/// becomes the BIN chunk, the data of every other buffer with a URI (a .gltf's .bin, data
+/// URIs) moves into it (their buffer views re-pointed), the animation data is appended to it,
+/// and external images become data URIs. A meshopt fallback buffer 0 stays empty; buffers
+/// then become data URIs and the animation gets a buffer of its own. With no frames, or
+/// nothing to animate, the model is written without an animation.
 /// Returns false with a message on any failure (unreadable source, a source that no longer
 /// matches the rig, an invalid recording); never throws.
 bool WriteAnimatedSourceGlb(const Rig& rig, const Recording& recording,
