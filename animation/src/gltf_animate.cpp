@@ -152,7 +152,10 @@ Source ParseSource(const std::vector<uint8_t>& bytes) {
     const size_t total = std::min<size_t>(gltf::ReadU32(all, 8), bytes.size());
     const auto json_chunk = gltf::GlbJsonChunk(all);
     if (!json_chunk) throw BakeError("the binary glTF has no readable JSON chunk");
-    s.doc = Json::parse(*json_chunk);
+    // Some exporters pad the JSON chunk with NULs rather than the spaces the spec asks for.
+    std::string_view text = *json_chunk;
+    while (!text.empty() && text.back() == '\0') text.remove_suffix(1);
+    s.doc = Json::parse(text);
     // Chunks after JSON: the first BIN is buffer 0; others are to be ignored (spec 4.4.3.1).
     size_t at = gltf::kGlbHeaderSize + gltf::kGlbChunkHeaderSize + json_chunk->size();
     while (at + gltf::kGlbChunkHeaderSize <= total) {
@@ -525,7 +528,7 @@ std::vector<uint8_t> Bake(const Rig& rig, const Recording& recording) {
   Json& buffers = doc["buffers"];
   bool write_bin = sink.is_bin_chunk;
   if (sink.created && !animated) {
-    buffers.erase(sink.buffer);  // an empty buffer is a validator error (BUFFER_EMPTY...)
+    buffers.erase(sink.buffer);  // the schema wants byteLength >= 1
     if (buffers.empty()) doc.erase("buffers");
     write_bin = false;
   } else if (sink.created || sink.bytes.size() != size_before) {
