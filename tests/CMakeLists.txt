@@ -19,7 +19,10 @@ function(enliven_test_binary name dir lib)
     # variables of the same names without _DEFAULT override them.
     ENLIVEN_NODE_DEFAULT="${ENLIVEN_VALIDATOR_NODE}"
     ENLIVEN_GLTF_VALIDATOR_DEFAULT="${ENLIVEN_VALIDATOR_SCRIPT}"
-    ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT="${ENLIVEN_VALIDATOR_MODULES}")
+    ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT="${ENLIVEN_VALIDATOR_MODULES}"
+    # gltfpack (Debian package gltfpack) makes a meshopt-compressed model for the bake
+    # test; "" when it is missing, and that test skips.
+    ENLIVEN_GLTFPACK_DEFAULT="${ENLIVEN_GLTFPACK}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -62,6 +65,7 @@ target_compile_definitions(enliven_test_support PRIVATE
   ENLIVEN_NODE_DEFAULT="${ENLIVEN_VALIDATOR_NODE}"
   ENLIVEN_GLTF_VALIDATOR_DEFAULT="${ENLIVEN_VALIDATOR_SCRIPT}"
   ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT="${ENLIVEN_VALIDATOR_MODULES}")
+set(ENLIVEN_GLTFPACK "${_gltfpack}")
 
 enliven_test_binary(animation_tests animation enliven_animation)
 # The gltf tests reach the importer/exporter and private helpers of the animation lib.
