@@ -24,6 +24,8 @@ find_package(glm CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(muparser CONFIG REQUIRED)
+# The importer decodes EXT_meshopt_compression buffers (libmeshoptimizer-dev).
+find_package(meshoptimizer CONFIG REQUIRED)
 # pcg-cpp (libpcg-cpp-dev) is header-only and ships no CMake config.
 find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
 add_library(pcg_cpp INTERFACE)

@@ -8,5 +8,6 @@ add_library(Enliven::animation ALIAS enliven_animation)
 target_include_directories(enliven_animation PUBLIC include PRIVATE src)
 target_link_libraries(enliven_animation
   PUBLIC glm::glm pcg_cpp
-  PRIVATE enliven_warnings enliven_codegen TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json muparser::muparser)
+  PRIVATE enliven_warnings enliven_codegen TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json muparser::muparser
+          meshoptimizer::meshoptimizer)
 target_compile_definitions(enliven_animation PUBLIC GLM_ENABLE_EXPERIMENTAL)

@@ -10,9 +10,10 @@ what="${1:-test}"
 build_dir="${BUILD_DIR:-build}"
 
 packages=(cmake make g++ pkg-config libglm-dev libtinygltf-dev nlohmann-json3-dev
-          libpcg-cpp-dev libcli11-dev libmuparser-dev)
+          libpcg-cpp-dev libcli11-dev libmuparser-dev libmeshoptimizer-dev)
 if [[ "$what" == "test" ]]; then
-  packages+=(libgtest-dev libbenchmark-dev)
+  # gltfpack makes the EXT_meshopt_compression files the importer tests read.
+  packages+=(libgtest-dev libbenchmark-dev gltfpack)
   # Node and npm run the Khronos glTF validator; a machine that has node already keeps it.
   command -v node >/dev/null 2>&1 || packages+=(nodejs)
   command -v npm >/dev/null 2>&1 || packages+=(npm)

@@ -661,22 +661,22 @@ TEST(GltfIo, ImportTakesMorphNamesFromExtrasThenAccessors) {
   EXPECT_EQ(desc.bones.size(), 2u) << "no skin and no scene: every node is a bone";
 }
 
-TEST(GltfIo, ImportRefusesUnsupportedRequiredExtension) {
+TEST(GltfIo, ImportNotesUnknownRequiredExtensionAndLoads) {
+  // Binding needs only nodes and names, so an extension Enliven cannot decode is noted, not
+  // refused; the ones it knows (decoded or not needed) add no note.
   const std::string text = R"({
     "asset": {"version": "2.0"},
-    "extensionsUsed": ["KHR_materials_unlit", "EXT_meshopt_compression"],
-    "extensionsRequired": ["KHR_materials_unlit", "EXT_meshopt_compression"],
+    "extensionsUsed": ["KHR_materials_unlit", "KHR_texture_basisu", "EXT_vendor_thing"],
+    "extensionsRequired": ["KHR_materials_unlit", "KHR_texture_basisu", "EXT_vendor_thing"],
     "nodes": [{"name": "a"}]})";
   RigDesc desc;
   std::string error;
-  EXPECT_FALSE(LoadRigDescFromGltfMemory(Bytes(text), &desc, &error));
-  EXPECT_NE(error.find("EXT_meshopt_compression"), std::string::npos) << error;
-
-  const std::string path = OutputPath("gltf_io_meshopt.gltf");
-  WriteText(path, text);
-  EXPECT_FALSE(LoadRigDescFromGltfFile(path, &desc, &error));
-  EXPECT_NE(error.find("EXT_meshopt_compression"), std::string::npos) << error;
-  EXPECT_NE(error.find(path), std::string::npos) << error;
+  ASSERT_TRUE(LoadRigDescFromGltfMemory(Bytes(text), &desc, &error)) << error;
+  ASSERT_EQ(desc.source.notes.size(), 1u);
+  EXPECT_EQ(desc.source.notes[0],
+            "requires extension EXT_vendor_thing, which Enliven does not decode; binding uses "
+            "nodes and names only");
+  EXPECT_EQ(desc.bones.size(), 1u);
 }
 
 TEST(GltfIo, ImportAcceptsSupportedRequiredExtension) {

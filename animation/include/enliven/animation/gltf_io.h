@@ -18,16 +18,23 @@ namespace enliven::animation {
 /// What kind of failure a load was, for callers that map it to their own codes.
 enum class GltfErrorKind : uint8_t {
   kNone,
-  kIo,           ///< The file could not be opened or read.
-  kInvalid,      ///< Not a readable glTF 2.0 file.
-  kUnsupported,  ///< Valid, but requires an extension the importer does not support.
+  kIo,           ///< The file could not be opened or read (missing, a directory, no access).
+  kInvalid,      ///< Not a readable glTF 2.0 file (bad container, JSON, version or indices).
+  kUnsupported,  ///< Valid, but something the importer does not do. No load reports it today:
+                 ///< unknown required extensions are noted in RigSource::notes instead.
+  kOutOfMemory,  ///< An allocation failed while reading.
 };
 
-/// Reads a .gltf or .glb file (chosen by content, not extension) into a rig description:
-/// the node hierarchy of the default scene's skin joints (or all nodes when there is no
-/// skin) as bones, morph-target names from every mesh (mesh.extras.targetNames, else the
-/// accessor names), de-duplicated. Returns false with a message naming the file on error.
-/// `kind`, when non-null, says what kind of failure it was (kNone on success).
+/// Reads a .gltf, .glb or .vrm file (chosen by content, not extension) into a rig
+/// description: the node hierarchy of the skin joints (or the default scene's nodes when
+/// there is no skin) as bones, morph-target names from every mesh (mesh.extras.targetNames,
+/// else the accessor names), de-duplicated, and in `source` what VRM 0.x / 1.0 says
+/// (humanoid, expressions, look-at). Only nodes, skins and names are needed, so no required
+/// extension stops a load: EXT_meshopt_compression buffers are decoded, others are noted in
+/// `source.notes`. Never throws. Returns false with a message naming the file and the
+/// problem (the OS reason, the index out of range, the truncated chunk ...); `out` is then
+/// untouched. `kind`, when non-null, says what kind of failure it was (kNone on success).
+/// Thread-safe for distinct outputs.
 bool LoadRigDescFromGltfFile(const std::string& path, RigDesc* out, std::string* error,
                              GltfErrorKind* kind = nullptr);
 bool LoadRigDescFromGltfMemory(std::span<const uint8_t> bytes, RigDesc* out,

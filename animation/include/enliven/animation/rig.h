@@ -76,8 +76,12 @@ enum class LookAtType : uint8_t { kNone = 0, kBone, kExpression };
 /// The file's look-at description (VRM 1.0 lookAt; VRM 0.x firstPerson).
 struct RigLookAt {
   LookAtType type = LookAtType::kNone;
-  /// The eyes' point relative to the head bone, in the head bone's space (VRM 1.0
-  /// offsetFromHeadBone, VRM 0.x firstPersonBoneOffset), model units.
+  /// The eyes' point relative to the head bone, as the file gives it, model units. VRM 1.0
+  /// offsetFromHeadBone is a position in the head bone's local space (lookAt.md, "LookAt
+  /// space"). VRM 0.x firstPersonBoneOffset is relative to firstPersonBone (meant to be the
+  /// head; a note says when it is not) and kept exactly as written: 0.x models face -Z
+  /// where 1.0 models face +Z, and exporters differ in which axes they wrote the offset in,
+  /// so nothing is flipped here (Godette_vrm's (0, 0.146, 0.122) puts the eyes at +z).
   bool has_offset = false;
   glm::vec3 offset_from_head{0.0f};
   LookAtRangeMap horizontal_inner, horizontal_outer, vertical_down, vertical_up;
@@ -106,7 +110,9 @@ struct RigSource {
   std::vector<MorphMesh> morph_meshes;
   std::vector<std::string> extensions_used;  ///< The file's extensionsUsed.
   /// What the importer did that a user may want to know ("EXT_meshopt_compression:
-  /// decoded", "KHR_draco_mesh_compression: geometry not decoded, not needed to bind").
+  /// decoded", "KHR_draco_mesh_compression: geometry not decoded, not needed to bind",
+  /// "requires extension X, which Enliven does not decode ...", VRM members of the wrong
+  /// type that were skipped).
   std::vector<std::string> notes;
 };
 
