@@ -729,6 +729,188 @@ TEST(GltfIo, MemoryImportDoesNotReadExternalFiles) {
 }
 
 // ---------------------------------------------------------------------------------------
+// Bad input: one test per kind, each asserting the kind and what the message says.
+
+struct LoadResult {
+  bool ok = false;
+  GltfErrorKind kind = GltfErrorKind::kNone;
+  std::string error;
+};
+
+LoadResult LoadText(const std::string& text) {
+  LoadResult r;
+  RigDesc desc;
+  r.ok = LoadRigDescFromGltfMemory(Bytes(text), &desc, &r.error, &r.kind);
+  return r;
+}
+
+LoadResult LoadPath(const std::string& path) {
+  LoadResult r;
+  RigDesc desc;
+  r.ok = LoadRigDescFromGltfFile(path, &desc, &r.error, &r.kind);
+  return r;
+}
+
+void ExpectRefused(const LoadResult& r, GltfErrorKind kind, const std::string& fragment) {
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(static_cast<int>(r.kind), static_cast<int>(kind)) << r.error;
+  EXPECT_NE(r.error.find(fragment), std::string::npos) << r.error;
+}
+
+std::vector<uint8_t> BoxGlb() {
+  std::vector<uint8_t> glb;
+  std::string error;
+  EXPECT_TRUE(WriteGlbMemory(BuildRig(MakeBoxRigDesc()), nullptr, &glb, &error)) << error;
+  return glb;
+}
+
+TEST(GltfIoBadInput, DirectoryIsRefusedAsIo) {
+  const LoadResult r = LoadPath(ENLIVEN_TEST_OUTPUT_DIR);
+  ExpectRefused(r, GltfErrorKind::kIo, "is a directory, not a glTF file");
+  EXPECT_NE(r.error.find(ENLIVEN_TEST_OUTPUT_DIR), std::string::npos) << r.error;
+}
+
+TEST(GltfIoBadInput, MissingFileGivesTheOsReason) {
+  const std::string path = OutputPath("gltf_io_no_such_file.glb");
+  const LoadResult r = LoadPath(path);
+  ExpectRefused(r, GltfErrorKind::kIo, "No such file or directory");
+  EXPECT_NE(r.error.find(path), std::string::npos) << r.error;
+}
+
+TEST(GltfIoBadInput, EmptyFileIsInvalid) {
+  const std::string path = OutputPath("gltf_io_empty.glb");
+  WriteText(path, "");
+  ExpectRefused(LoadPath(path), GltfErrorKind::kInvalid, "empty");
+  ExpectRefused(LoadText(""), GltfErrorKind::kInvalid, "empty");
+}
+
+TEST(GltfIoBadInput, NeitherGlbNorJsonIsInvalid) {
+  ExpectRefused(LoadText("PK\x03\x04 a zip file"), GltfErrorKind::kInvalid,
+                "neither the GLB magic 'glTF' nor a JSON object");
+  ExpectRefused(LoadText("{ \"asset\": "), GltfErrorKind::kInvalid, "not valid JSON");
+  ExpectRefused(LoadText("{}"), GltfErrorKind::kInvalid, "no asset object");
+}
+
+TEST(GltfIoBadInput, TruncatedGlbNamesTheChunk) {
+  const std::vector<uint8_t> glb = BoxGlb();
+  ASSERT_GT(glb.size(), 100u);
+  RigDesc desc;
+  std::string error;
+  GltfErrorKind kind{};
+  // Cut in the middle: the header's total length is past the end.
+  const std::vector<uint8_t> cut(glb.begin(), glb.begin() + static_cast<std::ptrdiff_t>(glb.size() / 2));
+  EXPECT_FALSE(LoadRigDescFromGltfMemory(cut, &desc, &error, &kind));
+  EXPECT_EQ(kind, GltfErrorKind::kInvalid);
+  EXPECT_NE(error.find("truncated GLB: the header says"), std::string::npos) << error;
+  // Header patched to match, so the JSON chunk's own length runs past the end.
+  std::vector<uint8_t> patched = cut;
+  const uint32_t size = static_cast<uint32_t>(patched.size());
+  std::memcpy(patched.data() + 8, &size, 4);  // GLB header: magic, version, length (LE)
+  std::vector<uint8_t> json_only(patched.begin(), patched.begin() + 40);
+  const uint32_t json_size = static_cast<uint32_t>(json_only.size());
+  std::memcpy(json_only.data() + 8, &json_size, 4);
+  EXPECT_FALSE(LoadRigDescFromGltfMemory(json_only, &desc, &error, &kind));
+  EXPECT_NE(error.find("truncated GLB: the chunk at byte 12 claims"), std::string::npos) << error;
+  // Shorter than a header.
+  EXPECT_FALSE(LoadRigDescFromGltfMemory(std::span(glb).first(10), &desc, &error, &kind));
+  EXPECT_NE(error.find("shorter than the 20-byte header"), std::string::npos) << error;
+}
+
+TEST(GltfIoBadInput, GltfOneIsRefused) {
+  // glTF 1.0 shares the JSON shape but not the meaning; it used to load as an empty rig.
+  ExpectRefused(LoadText(R"({"asset": {"version": "1.0"}, "nodes": {}})"),
+                GltfErrorKind::kInvalid, "asset.version is '1.0'; only glTF 2.x");
+  ExpectRefused(LoadText(R"({"asset": {"version": 2}})"), GltfErrorKind::kInvalid,
+                "asset.version is missing or not a string");
+  EXPECT_TRUE(LoadText(R"({"asset": {"version": "2.1"}, "nodes": [{}]})").ok);
+}
+
+TEST(GltfIoBadInput, OutOfRangeIndicesAreNamed) {
+  const std::string head = R"({"asset": {"version": "2.0"}, )";
+  const std::pair<std::string, std::string> cases[] = {
+      {R"("nodes": [{"children": [1, 9]}, {}]})", "node 0 lists child 9, but the file has 2 nodes"},
+      {R"("nodes": [{"children": [-1]}]})", "node 0 lists child -1"},
+      {R"("nodes": [{}], "skins": [{"joints": [0, 7]}]})", "skin 0 lists joint 7"},
+      {R"("nodes": [{"mesh": 3}]})", "node 0 has mesh 3, but the file has 0 meshes"},
+      {R"("nodes": [{"skin": 2}]})", "node 0 has skin 2, but the file has 0 skins"},
+      {R"("nodes": [{}], "scenes": [{"nodes": [0, 5]}]})", "scene 0 lists node 5"},
+      {R"("nodes": [{}], "scene": 4, "scenes": [{"nodes": [0]}]})", "scene is 4"},
+  };
+  for (const auto& [body, fragment] : cases) {
+    SCOPED_TRACE(body);
+    ExpectRefused(LoadText(head + body), GltfErrorKind::kInvalid, fragment);
+  }
+}
+
+TEST(GltfIoBadInput, NodeHierarchyMustBeAForest) {
+  ExpectRefused(LoadText(R"({"asset": {"version": "2.0"},
+                            "nodes": [{"children": [1]}, {"children": [2]}, {"children": [0]}]})"),
+                GltfErrorKind::kInvalid, "cycle");
+  ExpectRefused(LoadText(R"({"asset": {"version": "2.0"},
+                            "nodes": [{"children": [2]}, {"children": [2]}, {}]})"),
+                GltfErrorKind::kInvalid, "node 2 is a child of both node 0 and node 1");
+  ExpectRefused(LoadText(R"({"asset": {"version": "2.0"}, "nodes": [{"children": [0]}]})"),
+                GltfErrorKind::kInvalid, "node 0 is its own child");
+}
+
+TEST(GltfIoBadInput, AbsurdSizesAreRefused) {
+  // A meshopt fallback buffer would be allocated at its claimed size.
+  ExpectRefused(LoadText(R"({"asset": {"version": "2.0"}, "nodes": [{}],
+      "extensionsUsed": ["EXT_meshopt_compression"],
+      "buffers": [{"byteLength": 1099511627776,
+                   "extensions": {"EXT_meshopt_compression": {"fallback": true}}}]})"),
+                GltfErrorKind::kInvalid, "more than the 1024 MiB limit");
+  // Nesting deep enough to overflow a recursive parser's stack.
+  const std::string deep = R"({"asset": {"version": "2.0"}, "extras": )" +
+                           std::string(100000, '[') + std::string(100000, ']') + "}";
+  ExpectRefused(LoadText(deep), GltfErrorKind::kInvalid, "nested more than 256 levels");
+}
+
+TEST(GltfIoBadInput, MangledGlbNeverThrowsOrCrashes) {
+  // Bytes overwritten and files cut at many places: every load returns, ok or with a kind.
+  const std::vector<uint8_t> glb = BoxGlb();
+  for (size_t cut = 0; cut < glb.size(); cut += 7) {
+    RigDesc desc;
+    std::string error;
+    GltfErrorKind kind{};
+    const bool ok = LoadRigDescFromGltfMemory(std::span(glb).first(cut), &desc, &error, &kind);
+    EXPECT_EQ(ok, kind == GltfErrorKind::kNone) << cut;
+    EXPECT_FALSE(ok) << "cut at " << cut << " of " << glb.size();
+  }
+  uint32_t seed = 12345;
+  for (int round = 0; round < 300; ++round) {
+    std::vector<uint8_t> mangled = glb;
+    for (int k = 0; k < 4; ++k) {
+      seed = seed * 1664525u + 1013904223u;  // Numerical Recipes LCG: portable and enough here
+      mangled[(seed >> 8) % mangled.size()] = static_cast<uint8_t>(seed >> 24);
+    }
+    RigDesc desc;
+    std::string error;
+    GltfErrorKind kind{};
+    const bool ok = LoadRigDescFromGltfMemory(mangled, &desc, &error, &kind);
+    EXPECT_EQ(ok, kind == GltfErrorKind::kNone) << round << ": " << error;
+    if (!ok) {
+      EXPECT_FALSE(error.empty()) << round;
+    }
+  }
+}
+
+TEST(GltfIoBadInput, MalformedMeshoptDataIsInvalid) {
+  // A 12-byte fallback view that claims ATTRIBUTES data of 3 x 4 bytes from 4 bytes of garbage.
+  const std::string text = R"({"asset": {"version": "2.0"}, "nodes": [{}],
+      "extensionsUsed": ["EXT_meshopt_compression"],
+      "extensionsRequired": ["EXT_meshopt_compression"],
+      "buffers": [{"byteLength": 4, "uri": "data:application/octet-stream;base64,AAECAw=="},
+                  {"byteLength": 12,
+                   "extensions": {"EXT_meshopt_compression": {"fallback": true}}}],
+      "bufferViews": [{"buffer": 1, "byteLength": 12,
+                       "extensions": {"EXT_meshopt_compression": {
+                         "buffer": 0, "byteLength": 4, "byteStride": 4, "count": 3,
+                         "mode": "ATTRIBUTES"}}}]})";
+  ExpectRefused(LoadText(text), GltfErrorKind::kInvalid, "bufferView 0 (EXT_meshopt_compression)");
+}
+
+// ---------------------------------------------------------------------------------------
 // Third-party files (shared/assets, see its README.md).
 
 Rig LoadAsset(const fs::path& path) {
