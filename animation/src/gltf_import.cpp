@@ -545,7 +545,9 @@ std::vector<MorphMesh> ReadMorphMeshes(const tinygltf::Model& model,
     m.mesh_index = node.mesh;
     m.skinned = node.skin >= 0;
     if (!m.skinned) {
-      int up = parent[i];
+      // A node that is itself a bone (files without skins make every scene node one) moves
+      // with that bone.
+      int up = static_cast<int>(i);
       for (size_t steps = 0; up >= 0 && bone_of_node[up] < 0 && steps <= n; ++steps)
         up = parent[up];
       if (up >= 0) m.attached_bone = bones[bone_of_node[up]].name;
@@ -663,6 +665,12 @@ std::optional<Failure> gltf::LoadModel(std::span<const uint8_t> bytes, const std
   if (auto failure = ParseJson(container.json, container.binary, &doc)) return failure;
   std::vector<std::string> notes;
   NoteExtensions(doc, &notes);
+  // tinygltf drops an extension whose value is not an object; say so for the VRM ones,
+  // which would otherwise vanish without a word.
+  if (const auto ext = doc.find("extensions"); ext != doc.end() && ext->is_object())
+    for (const char* vrm : {"VRMC_vrm", "VRM"})
+      if (const auto it = ext->find(vrm); it != ext->end() && !it->is_object())
+        notes.push_back(std::string(vrm) + ": the extension is not an object; nothing read");
   std::vector<bool> synthetic_fallback;
   if (auto failure = AddSyntheticUris(container, &doc, &synthetic_fallback)) return failure;
   // Invalid UTF-8 in a name is replaced rather than thrown on: the names are for people.

@@ -94,8 +94,8 @@ struct MorphMesh {
   int32_t mesh_index = -1;           ///< glTF mesh index.
   std::vector<std::string> targets;  ///< Rig morph name per target, in the mesh's order.
   bool skinned = false;              ///< The node has a skin.
-  /// For a mesh that is not skinned: the nearest ancestor that is a bone ("" if none),
-  /// i.e. the bone it moves with rigidly.
+  /// For a mesh that is not skinned: the node's own bone when it is one, else the nearest
+  /// ancestor that is a bone ("" if none), i.e. the bone it moves with rigidly.
   std::string attached_bone;
 };
 
