@@ -47,6 +47,16 @@ endif()
 enliven_test_binary(animation_tests animation enliven_animation)
 # The gltf tests reach the importer/exporter and private helpers of the animation lib.
 target_include_directories(animation_tests PRIVATE ${PROJECT_SOURCE_DIR}/animation/src)
+# gltfpack (Debian package gltfpack) makes the EXT_meshopt_compression files the importer
+# test reads; without it that test skips and says so. ENLIVEN_GLTFPACK in the environment wins.
+find_program(ENLIVEN_GLTFPACK_EXECUTABLE gltfpack)
+set(_gltfpack "")
+if(ENLIVEN_GLTFPACK_EXECUTABLE)
+  set(_gltfpack "${ENLIVEN_GLTFPACK_EXECUTABLE}")
+else()
+  message(STATUS "gltfpack not found: the meshopt import test will skip")
+endif()
+target_compile_definitions(animation_tests PRIVATE ENLIVEN_GLTFPACK_DEFAULT="${_gltfpack}")
 enliven_test_binary(mood_tests mood enliven_mood)
 enliven_test_binary(bridge_tests bridge enliven)
 

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
@@ -19,6 +20,7 @@
 
 #include "enliven/animation/default_character.h"
 #include "gltf_glb.h"
+#include "gltf_load.h"
 #include "support/assets.h"
 
 #ifndef ENLIVEN_TEST_OUTPUT_DIR
@@ -934,6 +936,14 @@ TEST(GltfIoAssets, RobotExpressiveHasHeadNeckAndFaceMorphs) {
   EXPECT_GE(rig.bones().size(), 43u);
   EXPECT_EQ(rig.morph_names().size(), 3u);
   for (const char* morph : {"Angry", "Surprised", "Sad"}) EXPECT_GE(rig.FindMorph(morph), 0);
+  // The face mesh is not skinned: it rides on the Head bone.
+  ASSERT_EQ(rig.source().morph_meshes.size(), 1u);
+  const MorphMesh& face = rig.source().morph_meshes[0];
+  EXPECT_EQ(face.node, "Head");
+  EXPECT_FALSE(face.skinned);
+  EXPECT_EQ(face.attached_bone, "Head");
+  EXPECT_EQ(face.targets, (std::vector<std::string>{"Angry", "Surprised", "Sad"}));
+  EXPECT_EQ(rig.source().format, RigFormat::kGltf);
 }
 
 TEST(GltfIoAssets, AnimatedMorphSphereNamesTargetsFromAccessors) {
@@ -942,6 +952,10 @@ TEST(GltfIoAssets, AnimatedMorphSphereNamesTargetsFromAccessors) {
   ASSERT_EQ(rig.morph_names().size(), 2u);
   EXPECT_EQ(rig.morph_names()[0], "Ship");
   EXPECT_EQ(rig.morph_names()[1], "Blob");
+  // No skin: the mesh's own node is a bone, and the mesh moves with it.
+  ASSERT_EQ(rig.source().morph_meshes.size(), 1u);
+  EXPECT_EQ(rig.source().morph_meshes[0].targets, (std::vector<std::string>{"Ship", "Blob"}));
+  EXPECT_EQ(rig.source().morph_meshes[0].attached_bone, "AnimatedMorphSphere");
 }
 
 TEST(GltfIoAssets, CesiumManUnnamedJointsGetUniqueNames) {
@@ -981,6 +995,146 @@ TEST(GltfIoAssets, OtherModelsLoadIntoValidRigs) {
   EXPECT_EQ(simple.bones()[2].name, "node_2");
   EXPECT_EQ(simple.bones()[2].parent, simple.FindBone("node_1"));
   EXPECT_GT(LoadAsset(test::Asset(dir, "debug_robot_vrm/debug_robot.vrm")).bones().size(), 50u);
+}
+
+// ---------------------------------------------------------------------------------------
+// EXT_meshopt_compression, as gltfpack writes it (run at test time on a shared model).
+
+#ifndef ENLIVEN_GLTFPACK_DEFAULT
+#define ENLIVEN_GLTFPACK_DEFAULT ""
+#endif
+
+// Runs gltfpack on `input` with `options` into the test output folder; "" on failure.
+std::string Gltfpack(const fs::path& input, const std::string& out_name,
+                     const std::string& options) {
+  const char* gltfpack = EnvOr("ENLIVEN_GLTFPACK", ENLIVEN_GLTFPACK_DEFAULT);
+  const std::string out = OutputPath(out_name);
+  const std::string command = "\"" + std::string(gltfpack) + "\" -i \"" + input.string() +
+                              "\" -o \"" + out + "\" " + options + " > /dev/null";
+  const int status = std::system(command.c_str());
+  EXPECT_EQ(status, 0) << command;
+  return status == 0 ? out : std::string();
+}
+
+// The bytes of every element of `accessor`, packed (byteStride removed).
+std::vector<uint8_t> AccessorBytes(const tinygltf::Model& model, const tinygltf::Accessor& a) {
+  std::vector<uint8_t> out;
+  if (a.bufferView < 0) return out;
+  const tinygltf::BufferView& view = model.bufferViews[a.bufferView];
+  const size_t element = static_cast<size_t>(tinygltf::GetComponentSizeInBytes(
+                             static_cast<uint32_t>(a.componentType))) *
+                         static_cast<size_t>(tinygltf::GetNumComponentsInType(
+                             static_cast<uint32_t>(a.type)));
+  const size_t stride = view.byteStride ? view.byteStride : element;
+  const std::vector<unsigned char>& data = model.buffers[view.buffer].data;
+  for (size_t i = 0; i < a.count; ++i) {
+    const size_t at = view.byteOffset + a.byteOffset + i * stride;
+    if (at + element > data.size()) return {};
+    out.insert(out.end(), data.begin() + static_cast<std::ptrdiff_t>(at),
+               data.begin() + static_cast<std::ptrdiff_t>(at + element));
+  }
+  return out;
+}
+
+tinygltf::Model LoadModelFile(const std::string& path, std::vector<std::string>* notes) {
+  std::ifstream file(path, std::ios::binary);
+  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(file)),
+                                   std::istreambuf_iterator<char>());
+  tinygltf::Model model;
+  const std::string dir = fs::path(path).parent_path().string();
+  const std::optional<gltf::Failure> failure = gltf::LoadModel(bytes, &dir, &model, notes);
+  EXPECT_FALSE(failure) << path << ": " << (failure ? failure->message : "");
+  return model;
+}
+
+TEST(GltfIoMeshopt, GltfpackCompressedRobotBindsLikeTheOriginal) {
+  ENLIVEN_ASSETS(dir);
+  if (!*EnvOr("ENLIVEN_GLTFPACK", ENLIVEN_GLTFPACK_DEFAULT))
+    GTEST_SKIP() << "gltfpack not found (scripts/install-deps.sh test installs it)";
+  const fs::path robot = test::Asset(dir, "RobotExpressive/RobotExpressive.glb");
+  RigDesc original;
+  std::string error;
+  ASSERT_TRUE(LoadRigDescFromGltfFile(robot.string(), &original, &error)) << error;
+  auto parent_name = [](const RigDesc& d, const Bone& b) {
+    return b.parent >= 0 ? d.bones[b.parent].name : std::string("(root)");
+  };
+  // -cc: EXT_meshopt_compression at its higher ratio; -kn: keep named nodes as well.
+  for (const std::string options : {"-cc", "-cc -kn"}) {
+    SCOPED_TRACE(options);
+    const std::string packed =
+        Gltfpack(robot, options == "-cc" ? "robot_cc.glb" : "robot_cc_kn.glb", options);
+    ASSERT_FALSE(packed.empty());
+    RigDesc desc;
+    ASSERT_TRUE(LoadRigDescFromGltfFile(packed, &desc, &error)) << error;
+    EXPECT_NE(std::find(desc.source.extensions_used.begin(), desc.source.extensions_used.end(),
+                        "EXT_meshopt_compression"),
+              desc.source.extensions_used.end());
+    EXPECT_TRUE(std::any_of(desc.source.notes.begin(), desc.source.notes.end(),
+                            [](const std::string& n) {
+                              return n.rfind("EXT_meshopt_compression: decoded", 0) == 0;
+                            }));
+    // gltfpack keeps every skin joint, so the bones are the original's, with their parents.
+    ASSERT_EQ(desc.bones.size(), original.bones.size());
+    for (const Bone& bone : original.bones) {
+      const auto it = std::find_if(desc.bones.begin(), desc.bones.end(),
+                                   [&](const Bone& b) { return b.name == bone.name; });
+      ASSERT_NE(it, desc.bones.end()) << bone.name;
+      EXPECT_EQ(parent_name(desc, *it), parent_name(original, bone)) << bone.name;
+    }
+    EXPECT_EQ(desc.morph_names, original.morph_names);
+    ASSERT_EQ(desc.source.morph_meshes.size(), 1u);
+    EXPECT_EQ(desc.source.morph_meshes[0].attached_bone, "Head");
+    BuildRig(std::move(desc));  // fails the test when the rig does not build
+  }
+
+  // The decoded bytes are what gltfpack writes without compression (same quantization,
+  // same layout): every accessor, the inverse bind matrices and morph targets included.
+  const std::string plain = Gltfpack(robot, "robot_plain.glb", "");
+  const std::string compressed = Gltfpack(robot, "robot_c.glb", "-c");
+  ASSERT_FALSE(plain.empty() || compressed.empty());
+  std::vector<std::string> notes;
+  const tinygltf::Model a = LoadModelFile(plain, &notes);
+  const tinygltf::Model b = LoadModelFile(compressed, &notes);
+  ASSERT_EQ(a.accessors.size(), b.accessors.size());
+  // The index codec may rotate a triangle's corners (b, c, a for a, b, c: same triangle,
+  // same winding), so index accessors are compared with each triangle's smallest index first.
+  std::vector<bool> is_index(a.accessors.size(), false);
+  for (const tinygltf::Mesh& mesh : a.meshes)
+    for (const tinygltf::Primitive& primitive : mesh.primitives)
+      if (primitive.indices >= 0) is_index[primitive.indices] = true;
+  auto triangles = [](const tinygltf::Model& m, const tinygltf::Accessor& accessor) {
+    const std::vector<uint8_t> bytes = AccessorBytes(m, accessor);
+    const size_t size = bytes.size() / std::max<size_t>(accessor.count, 1);
+    std::vector<uint32_t> indices(accessor.count);
+    for (size_t i = 0; i < accessor.count; ++i) {
+      uint32_t v = 0;
+      std::memcpy(&v, bytes.data() + i * size, size);  // little-endian, 2 or 4 bytes
+      indices[i] = v;
+    }
+    for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+      uint32_t* tri = indices.data() + t;
+      while (tri[0] > tri[1] || tri[0] > tri[2]) std::rotate(tri, tri + 1, tri + 3);
+    }
+    return indices;
+  };
+  size_t compared = 0;
+  size_t index_accessors = 0;
+  for (size_t i = 0; i < a.accessors.size(); ++i) {
+    ASSERT_EQ(a.accessors[i].count, b.accessors[i].count) << i;
+    const std::vector<uint8_t> bytes_a = AccessorBytes(a, a.accessors[i]);
+    ASSERT_FALSE(bytes_a.empty()) << "accessor " << i;
+    if (is_index[i]) {
+      EXPECT_EQ(triangles(a, a.accessors[i]), triangles(b, b.accessors[i]))
+          << "index accessor " << i << " decodes to other triangles";
+      ++index_accessors;
+    } else {
+      EXPECT_TRUE(bytes_a == AccessorBytes(b, b.accessors[i]))
+          << "accessor " << i << " decodes differently";
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 100u);
+  EXPECT_GT(index_accessors, 10u);
 }
 
 // ---------------------------------------------------------------------------------------
