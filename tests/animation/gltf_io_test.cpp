@@ -1135,6 +1135,68 @@ TEST(GltfIoMeshopt, GltfpackCompressedRobotBindsLikeTheOriginal) {
   }
   EXPECT_GT(compared, 100u);
   EXPECT_GT(index_accessors, 10u);
+
+  // -cc adds the lossy filters (OCTAHEDRAL normals, QUATERNION rotations, EXPONENTIAL
+  // floats): their decode must come back to -c's values within the filters' precision.
+  const tinygltf::Model more = LoadModelFile(OutputPath("robot_cc.glb"), &notes);
+  ASSERT_EQ(more.accessors.size(), b.accessors.size());
+  std::vector<bool> filtered(more.bufferViews.size(), false);
+  for (size_t v = 0; v < more.bufferViews.size(); ++v) {
+    const auto ext = more.bufferViews[v].extensions.find("EXT_meshopt_compression");
+    filtered[v] = ext != more.bufferViews[v].extensions.end() && ext->second.Has("filter") &&
+                  ext->second.Get("filter").Get<std::string>() != "NONE";
+  }
+  size_t filtered_compared = 0;
+  for (size_t i = 0; i < more.accessors.size(); ++i) {
+    const tinygltf::Accessor& x = more.accessors[i];
+    const tinygltf::Accessor& y = b.accessors[i];
+    if (x.bufferView < 0 || !filtered[x.bufferView]) continue;
+    ASSERT_EQ(x.count, y.count) << i;
+    ASSERT_EQ(x.type, y.type) << i;
+    const int components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(x.type));
+    auto values = [&](const tinygltf::Model& m, const tinygltf::Accessor& acc) {
+      const std::vector<uint8_t> bytes = AccessorBytes(m, acc);
+      std::vector<float> out;
+      for (size_t at = 0; at < bytes.size();) {
+        if (acc.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+          float f = 0;
+          std::memcpy(&f, bytes.data() + at, 4);
+          out.push_back(f);
+          at += 4;
+        } else if (acc.componentType == TINYGLTF_COMPONENT_TYPE_SHORT) {
+          int16_t q = 0;
+          std::memcpy(&q, bytes.data() + at, 2);
+          out.push_back(std::max(q / 32767.0f, -1.0f));  // glTF normalized int16
+          at += 2;
+        } else if (acc.componentType == TINYGLTF_COMPONENT_TYPE_BYTE) {
+          out.push_back(std::max(static_cast<int8_t>(bytes[at]) / 127.0f, -1.0f));
+          at += 1;
+        } else {
+          return std::vector<float>();
+        }
+      }
+      return out;
+    };
+    const std::vector<float> vx = values(more, x);
+    const std::vector<float> vy = values(b, y);
+    ASSERT_FALSE(vx.empty()) << "accessor " << i;
+    ASSERT_EQ(vx.size(), vy.size()) << "accessor " << i;
+    for (size_t k = 0; k < vx.size(); ++k) {
+      // Quaternions may come back negated (the same rotation); compare per element.
+      const size_t first = k - k % static_cast<size_t>(components);
+      float sign = 1.0f;
+      if (components == 4) {
+        float dot = 0.0f;
+        for (int c = 0; c < 4; ++c) dot += vx[first + c] * vy[first + c];
+        sign = dot < 0.0f ? -1.0f : 1.0f;
+      }
+      // 8-bit octahedral normals are good to ~2/127; the others far better.
+      ASSERT_NEAR(sign * vx[k], vy[k], 0.03f * std::max(1.0f, std::fabs(vy[k])))
+          << "accessor " << i << " element " << k;
+    }
+    ++filtered_compared;
+  }
+  EXPECT_GE(filtered_compared, 3u) << "one accessor per filter at least";
 }
 
 // ---------------------------------------------------------------------------------------
