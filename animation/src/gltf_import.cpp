@@ -39,11 +39,17 @@ bool KnownExtension(std::string_view name) {
   constexpr std::string_view kPrefixes[] = {"KHR_materials_", "VRMC_"};
   for (std::string_view prefix : kPrefixes)
     if (name.substr(0, prefix.size()) == prefix) return true;
-  constexpr std::string_view kNames[] = {
-      "KHR_mesh_quantization",  "KHR_texture_basisu",         "EXT_texture_webp",
-      "EXT_texture_avif",       "KHR_texture_transform",      "KHR_lights_punctual",
-      "EXT_mesh_gpu_instancing", "KHR_draco_mesh_compression", "EXT_meshopt_compression",
-      "KHR_xmp_json_ld",        "VRM"};
+  constexpr std::string_view kNames[] = {"KHR_mesh_quantization",
+                                         "KHR_texture_basisu",
+                                         "EXT_texture_webp",
+                                         "EXT_texture_avif",
+                                         "KHR_texture_transform",
+                                         "KHR_lights_punctual",
+                                         "EXT_mesh_gpu_instancing",
+                                         "KHR_draco_mesh_compression",
+                                         "EXT_meshopt_compression",
+                                         "KHR_xmp_json_ld",
+                                         "VRM"};
   return std::find(std::begin(kNames), std::end(kNames), name) != std::end(kNames);
 }
 
@@ -108,8 +114,7 @@ std::optional<Failure> ReadGlb(std::span<const uint8_t> bytes, Container* out) {
       return invalid("truncated GLB: the chunk at byte " + std::to_string(offset) + " claims " +
                      std::to_string(length) + " bytes, past the end (" +
                      std::to_string(glb.size()) + " bytes)");
-    if (first && type != gltf::kGlbChunkJson)
-      return invalid("GLB whose first chunk is not JSON");
+    if (first && type != gltf::kGlbChunkJson) return invalid("GLB whose first chunk is not JSON");
     if (first) {
       out->json = std::string_view(reinterpret_cast<const char*>(glb.data() + begin), length);
     } else if (type == gltf::kGlbChunkBin && !out->has_bin) {
@@ -135,8 +140,10 @@ std::optional<size_t> JsonDepthPast(std::string_view text, size_t limit) {
   for (size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
     } else if (c == '"') {
       in_string = true;
     } else if (c == '{' || c == '[') {
@@ -189,12 +196,13 @@ std::optional<Failure> ParseJson(std::string_view text, bool binary, nlohmann::j
 // URIs that the file-system callbacks below answer, and images get one that is never read
 // (binding needs no pixels, and skipping the read keeps big textures off the load).
 
-// The scheme cannot be a relative file name a real file would use by accident: no exporter
-// writes a ':' into a buffer URI (it would be a URI scheme, which glTF does not define).
+// The prefix cannot be a relative file name a real file would use by accident: in a URI a
+// ':' before any '/' starts a scheme, and the only scheme glTF defines is "data:" (RFC 3986
+// section 4.2; glTF 2.0 spec 2.8 "URIs"), which tinygltf decodes without asking us.
 constexpr std::string_view kSynthetic = "enliven-synthetic:";
-constexpr std::string_view kSyntheticBin = "bin/";        // + byteLength: the BIN chunk
-constexpr std::string_view kSyntheticZeros = "zeros/";    // + byteLength: a fallback buffer
-constexpr std::string_view kSyntheticImage = "image";     // never read
+constexpr std::string_view kSyntheticBin = "bin/";      // + byteLength: the BIN chunk
+constexpr std::string_view kSyntheticZeros = "zeros/";  // + byteLength: a fallback buffer
+constexpr std::string_view kSyntheticImage = "image";   // never read
 
 // A decompressed buffer is bounded by what the compressed bytes can hold; a claim beyond
 // this is a malformed or hostile file (the largest game characters decode to ~200 MB).
@@ -303,11 +311,13 @@ std::optional<Failure> AddSyntheticUris(const Container& container, nlohmann::js
       }
       if (fallback) {
         if (bytes > kMaxFallbackBytes)
-          return invalid("buffer " + std::to_string(i) + " (EXT_meshopt_compression fallback) "
-                         "claims " + std::to_string(bytes) + " bytes, more than the " +
+          return invalid("buffer " + std::to_string(i) +
+                         " (EXT_meshopt_compression fallback) "
+                         "claims " +
+                         std::to_string(bytes) + " bytes, more than the " +
                          std::to_string(kMaxFallbackBytes >> 20) + " MiB limit");
-        buffer["uri"] = std::string(kSynthetic) + std::string(kSyntheticZeros) +
-                        std::to_string(bytes);
+        buffer["uri"] =
+            std::string(kSynthetic) + std::string(kSyntheticZeros) + std::to_string(bytes);
         (*synthetic_fallback)[i] = true;
       } else if (container.binary && i == 0) {
         // Only the first buffer may be the BIN chunk (spec 4.4.3.3).
@@ -316,8 +326,8 @@ std::optional<Failure> AddSyntheticUris(const Container& container, nlohmann::js
         if (bytes > container.bin.size())
           return invalid("truncated GLB: buffer 0 claims " + std::to_string(bytes) +
                          " bytes, the BIN chunk has " + std::to_string(container.bin.size()));
-        buffer["uri"] = std::string(kSynthetic) + std::string(kSyntheticBin) +
-                        std::to_string(bytes);
+        buffer["uri"] =
+            std::string(kSynthetic) + std::string(kSyntheticBin) + std::to_string(bytes);
       } else {
         return invalid("buffer " + std::to_string(i) + " has no uri and no data");
       }
@@ -580,7 +590,8 @@ std::optional<Failure> CheckIndices(const tinygltf::Model& model) {
   for (size_t s = 0; s < model.scenes.size(); ++s)
     for (int node : model.scenes[s].nodes)
       if (!in(node, n))
-        return invalid(out_of_range("scene " + std::to_string(s) + " lists node", node, n, "nodes"));
+        return invalid(
+            out_of_range("scene " + std::to_string(s) + " lists node", node, n, "nodes"));
   std::vector<int> parent(n, -1);
   for (size_t i = 0; i < n; ++i) {
     const tinygltf::Node& node = model.nodes[i];
@@ -616,8 +627,7 @@ std::optional<Failure> CheckIndices(const tinygltf::Model& model) {
       if (!in(joint, n)) return invalid(out_of_range(name + " lists joint", joint, n, "nodes"));
     if (skin.skeleton != -1 && !in(skin.skeleton, n))
       return invalid(out_of_range(name + " has skeleton", skin.skeleton, n, "nodes"));
-    if (skin.inverseBindMatrices != -1 &&
-        !in(skin.inverseBindMatrices, model.accessors.size()))
+    if (skin.inverseBindMatrices != -1 && !in(skin.inverseBindMatrices, model.accessors.size()))
       return invalid(out_of_range(name + " has inverseBindMatrices", skin.inverseBindMatrices,
                                   model.accessors.size(), "accessors"));
   }
@@ -638,9 +648,9 @@ std::optional<Failure> CheckIndices(const tinygltf::Model& model) {
       for (const auto& target : primitive.targets)
         for (const auto& [attribute, accessor] : target)
           if (!in(accessor, model.accessors.size()))
-            return invalid(out_of_range("mesh " + std::to_string(m) + " has a " + attribute +
-                                            " morph target with accessor",
-                                        accessor, model.accessors.size(), "accessors"));
+            return invalid(out_of_range(
+                "mesh " + std::to_string(m) + " has a " + attribute + " morph target with accessor",
+                accessor, model.accessors.size(), "accessors"));
   return std::nullopt;
 }
 
@@ -674,8 +684,7 @@ std::optional<Failure> gltf::LoadModel(std::span<const uint8_t> bytes, const std
   std::vector<bool> synthetic_fallback;
   if (auto failure = AddSyntheticUris(container, &doc, &synthetic_fallback)) return failure;
   // Invalid UTF-8 in a name is replaced rather than thrown on: the names are for people.
-  const std::string json_text =
-      doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  const std::string json_text = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   doc = nlohmann::json();  // the text is what tinygltf reads; free the tree before it does
 
   FsContext context;

@@ -70,19 +70,17 @@ bool DecodeMeshoptBufferViews(tinygltf::Model* model, const std::vector<bool>& d
       return fail("source buffer " + std::to_string(*source) + " does not exist");
     const std::vector<unsigned char>& compressed = model->buffers[*source].data;
     if (!Inside(*offset, *length, compressed.size()))
-      return fail("compressed bytes [" + std::to_string(*offset) + ", +" +
-                  std::to_string(*length) + ") lie outside source buffer " +
-                  std::to_string(*source) + " of " + std::to_string(compressed.size()) +
-                  " bytes");
+      return fail("compressed bytes [" + std::to_string(*offset) + ", +" + std::to_string(*length) +
+                  ") lie outside source buffer " + std::to_string(*source) + " of " +
+                  std::to_string(compressed.size()) + " bytes");
     if (*stride == 0 || *count > std::numeric_limits<size_t>::max() / *stride)
       return fail("count x byteStride overflows");
     const size_t out_size = *count * *stride;
     std::vector<unsigned char>& target = model->buffers[view.buffer].data;
     if (out_size > view.byteLength || !Inside(view.byteOffset, out_size, target.size()))
       return fail(std::to_string(*count) + " x " + std::to_string(*stride) +
-                  " decoded bytes do not fit the bufferView (" +
-                  std::to_string(view.byteLength) + " bytes at " +
-                  std::to_string(view.byteOffset) + " in a buffer of " +
+                  " decoded bytes do not fit the bufferView (" + std::to_string(view.byteLength) +
+                  " bytes at " + std::to_string(view.byteOffset) + " in a buffer of " +
                   std::to_string(target.size()) + ")");
     unsigned char* out = target.data() + view.byteOffset;
     const unsigned char* in = compressed.data() + *offset;

@@ -155,15 +155,24 @@ std::string Vrm0Role(const std::string& role) {
 // VRM 0.x presetName -> VRM 1.0 preset name; "" for unknown (then the group is custom).
 std::string Vrm0Preset(const std::string& preset) {
   static const std::unordered_map<std::string, std::string> kPresets = {
-      {"neutral", "neutral"},     {"a", "aa"},
-      {"i", "ih"},                {"u", "ou"},
-      {"e", "ee"},                {"o", "oh"},
-      {"blink", "blink"},         {"joy", "happy"},
-      {"angry", "angry"},         {"sorrow", "sad"},
-      {"fun", "relaxed"},         {"surprised", "surprised"},
-      {"lookup", "lookUp"},       {"lookdown", "lookDown"},
-      {"lookleft", "lookLeft"},   {"lookright", "lookRight"},
-      {"blink_l", "blinkLeft"},   {"blink_r", "blinkRight"},
+      {"neutral", "neutral"},
+      {"a", "aa"},
+      {"i", "ih"},
+      {"u", "ou"},
+      {"e", "ee"},
+      {"o", "oh"},
+      {"blink", "blink"},
+      {"joy", "happy"},
+      {"angry", "angry"},
+      {"sorrow", "sad"},
+      {"fun", "relaxed"},
+      {"surprised", "surprised"},
+      {"lookup", "lookUp"},
+      {"lookdown", "lookDown"},
+      {"lookleft", "lookLeft"},
+      {"lookright", "lookRight"},
+      {"blink_l", "blinkLeft"},
+      {"blink_r", "blinkRight"},
   };
   const auto it = kPresets.find(preset);
   return it == kPresets.end() ? std::string() : it->second;
@@ -248,11 +257,14 @@ void ReadVrm0(const Value& vrm, const Lookup& lookup, RigSource* source) {
 
   if (const Value* first_person = reader.Object(vrm, "firstPerson", "")) {
     RigLookAt& look_at = source->look_at;
-    const std::string type = reader.String(*first_person, "lookAtTypeName", "firstPerson")
-                                 .value_or("");
-    if (type == "Bone") look_at.type = LookAtType::kBone;
-    else if (type == "BlendShape") look_at.type = LookAtType::kExpression;
-    else if (!type.empty()) reader.Skip("firstPerson.lookAtTypeName", "'" + type + "' is unknown");
+    const std::string type =
+        reader.String(*first_person, "lookAtTypeName", "firstPerson").value_or("");
+    if (type == "Bone")
+      look_at.type = LookAtType::kBone;
+    else if (type == "BlendShape")
+      look_at.type = LookAtType::kExpression;
+    else if (!type.empty())
+      reader.Skip("firstPerson.lookAtTypeName", "'" + type + "' is unknown");
     if (const Value* offset =
             reader.Object(*first_person, "firstPersonBoneOffset", "firstPerson")) {
       const std::string path = "firstPerson.firstPersonBoneOffset";
@@ -371,8 +383,8 @@ void ReadVrm1(const Value& vrm, const Lookup& lookup, RigSource* source) {
           reader.Skip(path, "is not an object");
           continue;
         }
-        AddExpression(reader, Vrm1Expression(reader, lookup, name, preset, expression, path),
-                      path, &names, source);
+        AddExpression(reader, Vrm1Expression(reader, lookup, name, preset, expression, path), path,
+                      &names, source);
       }
     }
   }
@@ -380,9 +392,12 @@ void ReadVrm1(const Value& vrm, const Lookup& lookup, RigSource* source) {
   if (const Value* look = reader.Object(vrm, "lookAt", "")) {
     RigLookAt& look_at = source->look_at;
     const std::string type = reader.String(*look, "type", "lookAt").value_or("");
-    if (type == "bone") look_at.type = LookAtType::kBone;
-    else if (type == "expression") look_at.type = LookAtType::kExpression;
-    else if (!type.empty()) reader.Skip("lookAt.type", "'" + type + "' is unknown");
+    if (type == "bone")
+      look_at.type = LookAtType::kBone;
+    else if (type == "expression")
+      look_at.type = LookAtType::kExpression;
+    else if (!type.empty())
+      reader.Skip("lookAt.type", "'" + type + "' is unknown");
     if (const Value* offset = reader.Array(*look, "offsetFromHeadBone", "lookAt")) {
       float xyz[3] = {0.0f, 0.0f, 0.0f};
       bool ok = offset->ArrayLen() == 3;

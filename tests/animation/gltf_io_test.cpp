@@ -10,9 +10,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -800,7 +800,8 @@ TEST(GltfIoBadInput, TruncatedGlbNamesTheChunk) {
   std::string error;
   GltfErrorKind kind{};
   // Cut in the middle: the header's total length is past the end.
-  const std::vector<uint8_t> cut(glb.begin(), glb.begin() + static_cast<std::ptrdiff_t>(glb.size() / 2));
+  const std::vector<uint8_t> cut(glb.begin(),
+                                 glb.begin() + static_cast<std::ptrdiff_t>(glb.size() / 2));
   EXPECT_FALSE(LoadRigDescFromGltfMemory(cut, &desc, &error, &kind));
   EXPECT_EQ(kind, GltfErrorKind::kInvalid);
   EXPECT_NE(error.find("truncated GLB: the header says"), std::string::npos) << error;
@@ -820,8 +821,8 @@ TEST(GltfIoBadInput, TruncatedGlbNamesTheChunk) {
 
 TEST(GltfIoBadInput, GltfOneIsRefused) {
   // glTF 1.0 shares the JSON shape but not the meaning; it used to load as an empty rig.
-  ExpectRefused(LoadText(R"({"asset": {"version": "1.0"}, "nodes": {}})"),
-                GltfErrorKind::kInvalid, "asset.version is '1.0'; only glTF 2.x");
+  ExpectRefused(LoadText(R"({"asset": {"version": "1.0"}, "nodes": {}})"), GltfErrorKind::kInvalid,
+                "asset.version is '1.0'; only glTF 2.x");
   ExpectRefused(LoadText(R"({"asset": {"version": 2}})"), GltfErrorKind::kInvalid,
                 "asset.version is missing or not a string");
   EXPECT_TRUE(LoadText(R"({"asset": {"version": "2.1"}, "nodes": [{}]})").ok);
@@ -1021,10 +1022,10 @@ std::vector<uint8_t> AccessorBytes(const tinygltf::Model& model, const tinygltf:
   std::vector<uint8_t> out;
   if (a.bufferView < 0) return out;
   const tinygltf::BufferView& view = model.bufferViews[a.bufferView];
-  const size_t element = static_cast<size_t>(tinygltf::GetComponentSizeInBytes(
-                             static_cast<uint32_t>(a.componentType))) *
-                         static_cast<size_t>(tinygltf::GetNumComponentsInType(
-                             static_cast<uint32_t>(a.type)));
+  const size_t element =
+      static_cast<size_t>(
+          tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType))) *
+      static_cast<size_t>(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type)));
   const size_t stride = view.byteStride ? view.byteStride : element;
   const std::vector<unsigned char>& data = model.buffers[view.buffer].data;
   for (size_t i = 0; i < a.count; ++i) {
@@ -1069,10 +1070,9 @@ TEST(GltfIoMeshopt, GltfpackCompressedRobotBindsLikeTheOriginal) {
     EXPECT_NE(std::find(desc.source.extensions_used.begin(), desc.source.extensions_used.end(),
                         "EXT_meshopt_compression"),
               desc.source.extensions_used.end());
-    EXPECT_TRUE(std::any_of(desc.source.notes.begin(), desc.source.notes.end(),
-                            [](const std::string& n) {
-                              return n.rfind("EXT_meshopt_compression: decoded", 0) == 0;
-                            }));
+    EXPECT_TRUE(std::any_of(
+        desc.source.notes.begin(), desc.source.notes.end(),
+        [](const std::string& n) { return n.rfind("EXT_meshopt_compression: decoded", 0) == 0; }));
     // gltfpack keeps every skin joint, so the bones are the original's, with their parents.
     ASSERT_EQ(desc.bones.size(), original.bones.size());
     for (const Bone& bone : original.bones) {

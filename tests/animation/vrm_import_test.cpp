@@ -90,9 +90,9 @@ TEST(VrmImportAssets, GodetteIsVrm0WithHumanoidGroupsAndBlendShapeLookAt) {
   EXPECT_EQ(Humanoid(s, "leftThumbIntermediate"), "");
 
   ASSERT_EQ(s.expressions.size(), 17u);
-  for (const char* name : {"neutral", "aa", "ih", "ou", "ee", "oh", "blink", "happy", "angry",
-                           "sad", "relaxed", "lookUp", "lookDown", "lookLeft", "lookRight",
-                           "blinkLeft", "blinkRight"}) {
+  for (const char* name :
+       {"neutral", "aa", "ih", "ou", "ee", "oh", "blink", "happy", "angry", "sad", "relaxed",
+        "lookUp", "lookDown", "lookLeft", "lookRight", "blinkLeft", "blinkRight"}) {
     const RigExpression* e = Expression(s, name);
     ASSERT_NE(e, nullptr) << name;
     EXPECT_TRUE(e->preset) << name;
