@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -22,6 +23,11 @@
 #include "gltf_glb.h"
 #include "gltf_load.h"
 #include "support/assets.h"
+
+#ifdef __linux__
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
 
 #ifndef ENLIVEN_TEST_OUTPUT_DIR
 #define ENLIVEN_TEST_OUTPUT_DIR "."
@@ -868,6 +874,40 @@ TEST(GltfIoBadInput, AbsurdSizesAreRefused) {
                            std::string(100000, '[') + std::string(100000, ']') + "}";
   ExpectRefused(LoadText(deep), GltfErrorKind::kInvalid, "nested more than 256 levels");
 }
+
+#ifdef __linux__
+// In a death-test child: caps the address space at what the process uses plus 256 MiB, loads
+// `text` and exits 0 when the load failed as out of memory (2 when the cap cannot be set).
+[[noreturn]] void LoadWithCappedAddressSpace(const std::string& text) {
+  long pages = 0;
+  if (std::FILE* statm = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(statm, "%ld", &pages) != 1) pages = 0;
+    std::fclose(statm);
+  }
+  const rlim_t cap =
+      static_cast<rlim_t>(pages) * static_cast<rlim_t>(sysconf(_SC_PAGESIZE)) + (rlim_t{256} << 20);
+  const rlimit limit{cap, cap};
+  if (pages == 0 || setrlimit(RLIMIT_AS, &limit) != 0) std::_Exit(2);
+  const LoadResult r = LoadText(text);
+  std::fprintf(stderr, "%s\n", r.error.c_str());
+  const bool oom = !r.ok && r.kind == GltfErrorKind::kOutOfMemory &&
+                   r.error.find("out of memory") != std::string::npos;
+  std::_Exit(oom ? 0 : 1);
+}
+
+// Out of memory is reported as its own kind, not thrown. The address space of a child
+// process is capped a little above what it uses, and a file asks for a 900 MiB fallback
+// buffer (under the importer's 1 GiB limit, so only the allocation can refuse it).
+TEST(GltfIoBadInput, OutOfMemoryIsItsOwnKind) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const std::string text = R"({"asset": {"version": "2.0"}, "nodes": [{}],
+      "extensionsUsed": ["EXT_meshopt_compression"],
+      "buffers": [{"byteLength": 943718400,
+                   "extensions": {"EXT_meshopt_compression": {"fallback": true}}}]})";
+  EXPECT_EXIT(LoadWithCappedAddressSpace(text), ::testing::ExitedWithCode(0),
+              "glTF data in memory: out of memory while reading");
+}
+#endif
 
 TEST(GltfIoBadInput, MangledGlbNeverThrowsOrCrashes) {
   // Bytes overwritten and files cut at many places: every load returns, ok or with a kind.
