@@ -687,6 +687,27 @@ TEST(GltfIo, ImportNotesUnknownRequiredExtensionAndLoads) {
   EXPECT_EQ(desc.bones.size(), 1u);
 }
 
+TEST(GltfIo, ImportNotesDracoAndReadsNodesWithoutIt) {
+  // Draco-compressed primitives have accessors without bufferViews; binding needs none.
+  const std::string text = R"({
+    "asset": {"version": "2.0"},
+    "extensionsUsed": ["KHR_draco_mesh_compression", "KHR_mesh_quantization"],
+    "extensionsRequired": ["KHR_draco_mesh_compression", "KHR_mesh_quantization"],
+    "accessors": [{"componentType": 5126, "count": 3, "type": "VEC3"}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0},
+        "extensions": {"KHR_draco_mesh_compression": {"bufferView": 0,
+                                                      "attributes": {"POSITION": 0}}}}]}],
+    "nodes": [{"name": "body", "mesh": 0}]})";
+  RigDesc desc;
+  std::string error;
+  ASSERT_TRUE(LoadRigDescFromGltfMemory(Bytes(text), &desc, &error)) << error;
+  EXPECT_EQ(desc.source.notes,
+            (std::vector<std::string>{
+                "KHR_draco_mesh_compression: geometry not decoded, not needed to bind"}));
+  ASSERT_EQ(desc.bones.size(), 1u);
+  EXPECT_EQ(desc.bones[0].name, "body");
+}
+
 TEST(GltfIo, ImportAcceptsSupportedRequiredExtension) {
   const std::string text = R"({
     "asset": {"version": "2.0"},
