@@ -295,7 +295,11 @@ std::optional<Failure> AddSyntheticUris(const Container& container, nlohmann::js
     synthetic_fallback->assign(buffers->size(), false);
     for (size_t i = 0; i < buffers->size(); ++i) {
       nlohmann::json& buffer = (*buffers)[i];
-      if (!buffer.is_object() || buffer.contains("uri")) continue;
+      if (!buffer.is_object()) continue;
+      // An empty uri is read as none, as tinygltf's GLB path did (some exporters write "").
+      const auto uri = buffer.find("uri");
+      if (uri != buffer.end() && !(uri->is_string() && uri->get_ref<const std::string&>().empty()))
+        continue;
       const auto length = buffer.find("byteLength");
       if (length == buffer.end() || !length->is_number_unsigned())
         return invalid("buffer " + std::to_string(i) + " has no valid byteLength");

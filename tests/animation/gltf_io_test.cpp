@@ -708,6 +708,35 @@ TEST(GltfIo, ImportNotesDracoAndReadsNodesWithoutIt) {
   EXPECT_EQ(desc.bones[0].name, "body");
 }
 
+TEST(GltfIo, ImportReadsGlbBufferWithEmptyUriAsTheBinChunk) {
+  std::vector<uint8_t> glb;
+  std::string error;
+  ASSERT_TRUE(WriteGlbMemory(BuildRig(MakeBoxRigDesc()), nullptr, &glb, &error)) << error;
+  // A new JSON chunk with "uri": "" on buffer 0 (padded to 4 bytes with spaces, spec 4.4.3),
+  // followed by the original BIN chunk.
+  const std::string_view json = gltf::GlbJsonChunk(glb).value();
+  nlohmann::json doc = nlohmann::json::parse(json);
+  doc["buffers"][0]["uri"] = "";
+  std::string text = doc.dump();
+  text.resize((text.size() + 3) / 4 * 4, ' ');
+  const size_t bin_at = gltf::kGlbHeaderSize + gltf::kGlbChunkHeaderSize + json.size();
+  std::vector<uint8_t> out(glb.begin(), glb.begin() + gltf::kGlbHeaderSize);
+  auto put_u32 = [&out](size_t v) {
+    for (int i = 0; i < 4; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
+  };
+  put_u32(text.size());
+  put_u32(gltf::kGlbChunkJson);
+  out.insert(out.end(), text.begin(), text.end());
+  out.insert(out.end(), glb.begin() + static_cast<std::ptrdiff_t>(bin_at), glb.end());
+  const uint32_t total = static_cast<uint32_t>(out.size());
+  std::memcpy(out.data() + 8, &total, 4);  // little-endian hosts only, as the GLB is
+  glb = std::move(out);
+  RigDesc desc;
+  ASSERT_TRUE(LoadRigDescFromGltfMemory(glb, &desc, &error)) << error;
+  EXPECT_EQ(desc.bones.size(), 4u);
+  EXPECT_EQ(desc.morph_names, (std::vector<std::string>{"smile", "blink"}));
+}
+
 TEST(GltfIo, ImportAcceptsSupportedRequiredExtension) {
   const std::string text = R"({
     "asset": {"version": "2.0"},
