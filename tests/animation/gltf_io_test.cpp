@@ -6,12 +6,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -19,7 +21,13 @@
 
 #include "enliven/animation/default_character.h"
 #include "gltf_glb.h"
+#include "gltf_load.h"
 #include "support/assets.h"
+
+#ifdef __linux__
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
 
 #ifndef ENLIVEN_TEST_OUTPUT_DIR
 #define ENLIVEN_TEST_OUTPUT_DIR "."
@@ -661,22 +669,72 @@ TEST(GltfIo, ImportTakesMorphNamesFromExtrasThenAccessors) {
   EXPECT_EQ(desc.bones.size(), 2u) << "no skin and no scene: every node is a bone";
 }
 
-TEST(GltfIo, ImportRefusesUnsupportedRequiredExtension) {
+TEST(GltfIo, ImportNotesUnknownRequiredExtensionAndLoads) {
+  // Binding needs only nodes and names, so an extension Enliven cannot decode is noted, not
+  // refused; the ones it knows (decoded or not needed) add no note.
   const std::string text = R"({
     "asset": {"version": "2.0"},
-    "extensionsUsed": ["KHR_materials_unlit", "EXT_meshopt_compression"],
-    "extensionsRequired": ["KHR_materials_unlit", "EXT_meshopt_compression"],
+    "extensionsUsed": ["KHR_materials_unlit", "KHR_texture_basisu", "EXT_vendor_thing"],
+    "extensionsRequired": ["KHR_materials_unlit", "KHR_texture_basisu", "EXT_vendor_thing"],
     "nodes": [{"name": "a"}]})";
   RigDesc desc;
   std::string error;
-  EXPECT_FALSE(LoadRigDescFromGltfMemory(Bytes(text), &desc, &error));
-  EXPECT_NE(error.find("EXT_meshopt_compression"), std::string::npos) << error;
+  ASSERT_TRUE(LoadRigDescFromGltfMemory(Bytes(text), &desc, &error)) << error;
+  ASSERT_EQ(desc.source.notes.size(), 1u);
+  EXPECT_EQ(desc.source.notes[0],
+            "requires extension EXT_vendor_thing, which Enliven does not decode; binding uses "
+            "nodes and names only");
+  EXPECT_EQ(desc.bones.size(), 1u);
+}
 
-  const std::string path = OutputPath("gltf_io_meshopt.gltf");
-  WriteText(path, text);
-  EXPECT_FALSE(LoadRigDescFromGltfFile(path, &desc, &error));
-  EXPECT_NE(error.find("EXT_meshopt_compression"), std::string::npos) << error;
-  EXPECT_NE(error.find(path), std::string::npos) << error;
+TEST(GltfIo, ImportNotesDracoAndReadsNodesWithoutIt) {
+  // Draco-compressed primitives have accessors without bufferViews; binding needs none.
+  const std::string text = R"({
+    "asset": {"version": "2.0"},
+    "extensionsUsed": ["KHR_draco_mesh_compression", "KHR_mesh_quantization"],
+    "extensionsRequired": ["KHR_draco_mesh_compression", "KHR_mesh_quantization"],
+    "accessors": [{"componentType": 5126, "count": 3, "type": "VEC3"}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0},
+        "extensions": {"KHR_draco_mesh_compression": {"bufferView": 0,
+                                                      "attributes": {"POSITION": 0}}}}]}],
+    "nodes": [{"name": "body", "mesh": 0}]})";
+  RigDesc desc;
+  std::string error;
+  ASSERT_TRUE(LoadRigDescFromGltfMemory(Bytes(text), &desc, &error)) << error;
+  EXPECT_EQ(desc.source.notes,
+            (std::vector<std::string>{
+                "KHR_draco_mesh_compression: geometry not decoded, not needed to bind"}));
+  ASSERT_EQ(desc.bones.size(), 1u);
+  EXPECT_EQ(desc.bones[0].name, "body");
+}
+
+TEST(GltfIo, ImportReadsGlbBufferWithEmptyUriAsTheBinChunk) {
+  std::vector<uint8_t> glb;
+  std::string error;
+  ASSERT_TRUE(WriteGlbMemory(BuildRig(MakeBoxRigDesc()), nullptr, &glb, &error)) << error;
+  // A new JSON chunk with "uri": "" on buffer 0 (padded to 4 bytes with spaces, spec 4.4.3),
+  // followed by the original BIN chunk.
+  const std::string_view json = gltf::GlbJsonChunk(glb).value();
+  nlohmann::json doc = nlohmann::json::parse(json);
+  doc["buffers"][0]["uri"] = "";
+  std::string text = doc.dump();
+  text.resize((text.size() + 3) / 4 * 4, ' ');
+  const size_t bin_at = gltf::kGlbHeaderSize + gltf::kGlbChunkHeaderSize + json.size();
+  std::vector<uint8_t> out(glb.begin(), glb.begin() + gltf::kGlbHeaderSize);
+  auto put_u32 = [&out](size_t v) {
+    for (int i = 0; i < 4; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
+  };
+  put_u32(text.size());
+  put_u32(gltf::kGlbChunkJson);
+  out.insert(out.end(), text.begin(), text.end());
+  out.insert(out.end(), glb.begin() + static_cast<std::ptrdiff_t>(bin_at), glb.end());
+  const uint32_t total = static_cast<uint32_t>(out.size());
+  std::memcpy(out.data() + 8, &total, 4);  // little-endian hosts only, as the GLB is
+  glb = std::move(out);
+  RigDesc desc;
+  ASSERT_TRUE(LoadRigDescFromGltfMemory(glb, &desc, &error)) << error;
+  EXPECT_EQ(desc.bones.size(), 4u);
+  EXPECT_EQ(desc.morph_names, (std::vector<std::string>{"smile", "blink"}));
 }
 
 TEST(GltfIo, ImportAcceptsSupportedRequiredExtension) {
@@ -729,6 +787,223 @@ TEST(GltfIo, MemoryImportDoesNotReadExternalFiles) {
 }
 
 // ---------------------------------------------------------------------------------------
+// Bad input: one test per kind, each asserting the kind and what the message says.
+
+struct LoadResult {
+  bool ok = false;
+  GltfErrorKind kind = GltfErrorKind::kNone;
+  std::string error;
+};
+
+LoadResult LoadText(const std::string& text) {
+  LoadResult r;
+  RigDesc desc;
+  r.ok = LoadRigDescFromGltfMemory(Bytes(text), &desc, &r.error, &r.kind);
+  return r;
+}
+
+LoadResult LoadPath(const std::string& path) {
+  LoadResult r;
+  RigDesc desc;
+  r.ok = LoadRigDescFromGltfFile(path, &desc, &r.error, &r.kind);
+  return r;
+}
+
+void ExpectRefused(const LoadResult& r, GltfErrorKind kind, const std::string& fragment) {
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(static_cast<int>(r.kind), static_cast<int>(kind)) << r.error;
+  EXPECT_NE(r.error.find(fragment), std::string::npos) << r.error;
+}
+
+std::vector<uint8_t> BoxGlb() {
+  std::vector<uint8_t> glb;
+  std::string error;
+  EXPECT_TRUE(WriteGlbMemory(BuildRig(MakeBoxRigDesc()), nullptr, &glb, &error)) << error;
+  return glb;
+}
+
+TEST(GltfIoBadInput, DirectoryIsRefusedAsIo) {
+  const LoadResult r = LoadPath(ENLIVEN_TEST_OUTPUT_DIR);
+  ExpectRefused(r, GltfErrorKind::kIo, "is a directory, not a glTF file");
+  EXPECT_NE(r.error.find(ENLIVEN_TEST_OUTPUT_DIR), std::string::npos) << r.error;
+}
+
+TEST(GltfIoBadInput, MissingFileGivesTheOsReason) {
+  const std::string path = OutputPath("gltf_io_no_such_file.glb");
+  const LoadResult r = LoadPath(path);
+  ExpectRefused(r, GltfErrorKind::kIo, "No such file or directory");
+  EXPECT_NE(r.error.find(path), std::string::npos) << r.error;
+}
+
+TEST(GltfIoBadInput, EmptyFileIsInvalid) {
+  const std::string path = OutputPath("gltf_io_empty.glb");
+  WriteText(path, "");
+  ExpectRefused(LoadPath(path), GltfErrorKind::kInvalid, "empty");
+  ExpectRefused(LoadText(""), GltfErrorKind::kInvalid, "empty");
+}
+
+TEST(GltfIoBadInput, NeitherGlbNorJsonIsInvalid) {
+  ExpectRefused(LoadText("PK\x03\x04 a zip file"), GltfErrorKind::kInvalid,
+                "neither the GLB magic 'glTF' nor a JSON object");
+  ExpectRefused(LoadText("{ \"asset\": "), GltfErrorKind::kInvalid, "not valid JSON");
+  ExpectRefused(LoadText("{}"), GltfErrorKind::kInvalid, "no asset object");
+}
+
+TEST(GltfIoBadInput, TruncatedGlbNamesTheChunk) {
+  const std::vector<uint8_t> glb = BoxGlb();
+  ASSERT_GT(glb.size(), 100u);
+  RigDesc desc;
+  std::string error;
+  GltfErrorKind kind{};
+  // Cut in the middle: the header's total length is past the end.
+  const std::vector<uint8_t> cut(glb.begin(),
+                                 glb.begin() + static_cast<std::ptrdiff_t>(glb.size() / 2));
+  EXPECT_FALSE(LoadRigDescFromGltfMemory(cut, &desc, &error, &kind));
+  EXPECT_EQ(kind, GltfErrorKind::kInvalid);
+  EXPECT_NE(error.find("truncated GLB: the header says"), std::string::npos) << error;
+  // Header patched to match, so the JSON chunk's own length runs past the end.
+  std::vector<uint8_t> patched = cut;
+  const uint32_t size = static_cast<uint32_t>(patched.size());
+  std::memcpy(patched.data() + 8, &size, 4);  // GLB header: magic, version, length (LE)
+  std::vector<uint8_t> json_only(patched.begin(), patched.begin() + 40);
+  const uint32_t json_size = static_cast<uint32_t>(json_only.size());
+  std::memcpy(json_only.data() + 8, &json_size, 4);
+  EXPECT_FALSE(LoadRigDescFromGltfMemory(json_only, &desc, &error, &kind));
+  EXPECT_NE(error.find("truncated GLB: the chunk at byte 12 claims"), std::string::npos) << error;
+  // Shorter than a header.
+  EXPECT_FALSE(LoadRigDescFromGltfMemory(std::span(glb).first(10), &desc, &error, &kind));
+  EXPECT_NE(error.find("shorter than the 20-byte header"), std::string::npos) << error;
+}
+
+TEST(GltfIoBadInput, GltfOneIsRefused) {
+  // glTF 1.0 shares the JSON shape but not the meaning; it used to load as an empty rig.
+  ExpectRefused(LoadText(R"({"asset": {"version": "1.0"}, "nodes": {}})"), GltfErrorKind::kInvalid,
+                "asset.version is '1.0'; only glTF 2.x");
+  ExpectRefused(LoadText(R"({"asset": {"version": 2}})"), GltfErrorKind::kInvalid,
+                "asset.version is missing or not a string");
+  EXPECT_TRUE(LoadText(R"({"asset": {"version": "2.1"}, "nodes": [{}]})").ok);
+}
+
+TEST(GltfIoBadInput, OutOfRangeIndicesAreNamed) {
+  const std::string head = R"({"asset": {"version": "2.0"}, )";
+  const std::pair<std::string, std::string> cases[] = {
+      {R"("nodes": [{"children": [1, 9]}, {}]})", "node 0 lists child 9, but the file has 2 nodes"},
+      {R"("nodes": [{"children": [-1]}]})", "node 0 lists child -1"},
+      {R"("nodes": [{}], "skins": [{"joints": [0, 7]}]})", "skin 0 lists joint 7"},
+      {R"("nodes": [{"mesh": 3}]})", "node 0 has mesh 3, but the file has 0 meshes"},
+      {R"("nodes": [{"skin": 2}]})", "node 0 has skin 2, but the file has 0 skins"},
+      {R"("nodes": [{}], "scenes": [{"nodes": [0, 5]}]})", "scene 0 lists node 5"},
+      {R"("nodes": [{}], "scene": 4, "scenes": [{"nodes": [0]}]})", "scene is 4"},
+  };
+  for (const auto& [body, fragment] : cases) {
+    SCOPED_TRACE(body);
+    ExpectRefused(LoadText(head + body), GltfErrorKind::kInvalid, fragment);
+  }
+}
+
+TEST(GltfIoBadInput, NodeHierarchyMustBeAForest) {
+  ExpectRefused(LoadText(R"({"asset": {"version": "2.0"},
+                            "nodes": [{"children": [1]}, {"children": [2]}, {"children": [0]}]})"),
+                GltfErrorKind::kInvalid, "cycle");
+  ExpectRefused(LoadText(R"({"asset": {"version": "2.0"},
+                            "nodes": [{"children": [2]}, {"children": [2]}, {}]})"),
+                GltfErrorKind::kInvalid, "node 2 is a child of both node 0 and node 1");
+  ExpectRefused(LoadText(R"({"asset": {"version": "2.0"}, "nodes": [{"children": [0]}]})"),
+                GltfErrorKind::kInvalid, "node 0 is its own child");
+}
+
+TEST(GltfIoBadInput, AbsurdSizesAreRefused) {
+  // A meshopt fallback buffer would be allocated at its claimed size.
+  ExpectRefused(LoadText(R"({"asset": {"version": "2.0"}, "nodes": [{}],
+      "extensionsUsed": ["EXT_meshopt_compression"],
+      "buffers": [{"byteLength": 1099511627776,
+                   "extensions": {"EXT_meshopt_compression": {"fallback": true}}}]})"),
+                GltfErrorKind::kInvalid, "more than the 1024 MiB limit");
+  // Nesting deep enough to overflow a recursive parser's stack.
+  const std::string deep = R"({"asset": {"version": "2.0"}, "extras": )" +
+                           std::string(100000, '[') + std::string(100000, ']') + "}";
+  ExpectRefused(LoadText(deep), GltfErrorKind::kInvalid, "nested more than 256 levels");
+}
+
+#ifdef __linux__
+// In a death-test child: caps the address space at what the process uses plus 256 MiB, loads
+// `text` and exits 0 when the load failed as out of memory (2 when the cap cannot be set).
+[[noreturn]] void LoadWithCappedAddressSpace(const std::string& text) {
+  long pages = 0;
+  if (std::FILE* statm = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(statm, "%ld", &pages) != 1) pages = 0;
+    std::fclose(statm);
+  }
+  const rlim_t cap =
+      static_cast<rlim_t>(pages) * static_cast<rlim_t>(sysconf(_SC_PAGESIZE)) + (rlim_t{256} << 20);
+  const rlimit limit{cap, cap};
+  if (pages == 0 || setrlimit(RLIMIT_AS, &limit) != 0) std::_Exit(2);
+  const LoadResult r = LoadText(text);
+  std::fprintf(stderr, "%s\n", r.error.c_str());
+  const bool oom = !r.ok && r.kind == GltfErrorKind::kOutOfMemory &&
+                   r.error.find("out of memory") != std::string::npos;
+  std::_Exit(oom ? 0 : 1);
+}
+
+// Out of memory is reported as its own kind, not thrown. The address space of a child
+// process is capped a little above what it uses, and a file asks for a 900 MiB fallback
+// buffer (under the importer's 1 GiB limit, so only the allocation can refuse it).
+TEST(GltfIoBadInput, OutOfMemoryIsItsOwnKind) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const std::string text = R"({"asset": {"version": "2.0"}, "nodes": [{}],
+      "extensionsUsed": ["EXT_meshopt_compression"],
+      "buffers": [{"byteLength": 943718400,
+                   "extensions": {"EXT_meshopt_compression": {"fallback": true}}}]})";
+  EXPECT_EXIT(LoadWithCappedAddressSpace(text), ::testing::ExitedWithCode(0),
+              "glTF data in memory: out of memory while reading");
+}
+#endif
+
+TEST(GltfIoBadInput, MangledGlbNeverThrowsOrCrashes) {
+  // Bytes overwritten and files cut at many places: every load returns, ok or with a kind.
+  const std::vector<uint8_t> glb = BoxGlb();
+  for (size_t cut = 0; cut < glb.size(); cut += 7) {
+    RigDesc desc;
+    std::string error;
+    GltfErrorKind kind{};
+    const bool ok = LoadRigDescFromGltfMemory(std::span(glb).first(cut), &desc, &error, &kind);
+    EXPECT_EQ(ok, kind == GltfErrorKind::kNone) << cut;
+    EXPECT_FALSE(ok) << "cut at " << cut << " of " << glb.size();
+  }
+  uint32_t seed = 12345;
+  for (int round = 0; round < 300; ++round) {
+    std::vector<uint8_t> mangled = glb;
+    for (int k = 0; k < 4; ++k) {
+      seed = seed * 1664525u + 1013904223u;  // Numerical Recipes LCG: portable and enough here
+      mangled[(seed >> 8) % mangled.size()] = static_cast<uint8_t>(seed >> 24);
+    }
+    RigDesc desc;
+    std::string error;
+    GltfErrorKind kind{};
+    const bool ok = LoadRigDescFromGltfMemory(mangled, &desc, &error, &kind);
+    EXPECT_EQ(ok, kind == GltfErrorKind::kNone) << round << ": " << error;
+    if (!ok) {
+      EXPECT_FALSE(error.empty()) << round;
+    }
+  }
+}
+
+TEST(GltfIoBadInput, MalformedMeshoptDataIsInvalid) {
+  // A 12-byte fallback view that claims ATTRIBUTES data of 3 x 4 bytes from 4 bytes of garbage.
+  const std::string text = R"({"asset": {"version": "2.0"}, "nodes": [{}],
+      "extensionsUsed": ["EXT_meshopt_compression"],
+      "extensionsRequired": ["EXT_meshopt_compression"],
+      "buffers": [{"byteLength": 4, "uri": "data:application/octet-stream;base64,AAECAw=="},
+                  {"byteLength": 12,
+                   "extensions": {"EXT_meshopt_compression": {"fallback": true}}}],
+      "bufferViews": [{"buffer": 1, "byteLength": 12,
+                       "extensions": {"EXT_meshopt_compression": {
+                         "buffer": 0, "byteLength": 4, "byteStride": 4, "count": 3,
+                         "mode": "ATTRIBUTES"}}}]})";
+  ExpectRefused(LoadText(text), GltfErrorKind::kInvalid, "bufferView 0 (EXT_meshopt_compression)");
+}
+
+// ---------------------------------------------------------------------------------------
 // Third-party files (shared/assets, see its README.md).
 
 Rig LoadAsset(const fs::path& path) {
@@ -752,6 +1027,14 @@ TEST(GltfIoAssets, RobotExpressiveHasHeadNeckAndFaceMorphs) {
   EXPECT_GE(rig.bones().size(), 43u);
   EXPECT_EQ(rig.morph_names().size(), 3u);
   for (const char* morph : {"Angry", "Surprised", "Sad"}) EXPECT_GE(rig.FindMorph(morph), 0);
+  // The face mesh is not skinned: it rides on the Head bone.
+  ASSERT_EQ(rig.source().morph_meshes.size(), 1u);
+  const MorphMesh& face = rig.source().morph_meshes[0];
+  EXPECT_EQ(face.node, "Head");
+  EXPECT_FALSE(face.skinned);
+  EXPECT_EQ(face.attached_bone, "Head");
+  EXPECT_EQ(face.targets, (std::vector<std::string>{"Angry", "Surprised", "Sad"}));
+  EXPECT_EQ(rig.source().format, RigFormat::kGltf);
 }
 
 TEST(GltfIoAssets, AnimatedMorphSphereNamesTargetsFromAccessors) {
@@ -760,6 +1043,10 @@ TEST(GltfIoAssets, AnimatedMorphSphereNamesTargetsFromAccessors) {
   ASSERT_EQ(rig.morph_names().size(), 2u);
   EXPECT_EQ(rig.morph_names()[0], "Ship");
   EXPECT_EQ(rig.morph_names()[1], "Blob");
+  // No skin: the mesh's own node is a bone, and the mesh moves with it.
+  ASSERT_EQ(rig.source().morph_meshes.size(), 1u);
+  EXPECT_EQ(rig.source().morph_meshes[0].targets, (std::vector<std::string>{"Ship", "Blob"}));
+  EXPECT_EQ(rig.source().morph_meshes[0].attached_bone, "AnimatedMorphSphere");
 }
 
 TEST(GltfIoAssets, CesiumManUnnamedJointsGetUniqueNames) {
@@ -799,6 +1086,207 @@ TEST(GltfIoAssets, OtherModelsLoadIntoValidRigs) {
   EXPECT_EQ(simple.bones()[2].name, "node_2");
   EXPECT_EQ(simple.bones()[2].parent, simple.FindBone("node_1"));
   EXPECT_GT(LoadAsset(test::Asset(dir, "debug_robot_vrm/debug_robot.vrm")).bones().size(), 50u);
+}
+
+// ---------------------------------------------------------------------------------------
+// EXT_meshopt_compression, as gltfpack writes it (run at test time on a shared model).
+
+#ifndef ENLIVEN_GLTFPACK_DEFAULT
+#define ENLIVEN_GLTFPACK_DEFAULT ""
+#endif
+
+// Runs gltfpack on `input` with `options` into the test output folder; "" on failure.
+std::string Gltfpack(const fs::path& input, const std::string& out_name,
+                     const std::string& options) {
+  const char* gltfpack = EnvOr("ENLIVEN_GLTFPACK", ENLIVEN_GLTFPACK_DEFAULT);
+  const std::string out = OutputPath(out_name);
+  const std::string command = "\"" + std::string(gltfpack) + "\" -i \"" + input.string() +
+                              "\" -o \"" + out + "\" " + options + " > /dev/null";
+  const int status = std::system(command.c_str());
+  EXPECT_EQ(status, 0) << command;
+  return status == 0 ? out : std::string();
+}
+
+// The bytes of every element of `accessor`, packed (byteStride removed).
+std::vector<uint8_t> AccessorBytes(const tinygltf::Model& model, const tinygltf::Accessor& a) {
+  std::vector<uint8_t> out;
+  if (a.bufferView < 0) return out;
+  const tinygltf::BufferView& view = model.bufferViews[a.bufferView];
+  const size_t element =
+      static_cast<size_t>(
+          tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType))) *
+      static_cast<size_t>(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type)));
+  const size_t stride = view.byteStride ? view.byteStride : element;
+  const std::vector<unsigned char>& data = model.buffers[view.buffer].data;
+  for (size_t i = 0; i < a.count; ++i) {
+    const size_t at = view.byteOffset + a.byteOffset + i * stride;
+    if (at + element > data.size()) return {};
+    out.insert(out.end(), data.begin() + static_cast<std::ptrdiff_t>(at),
+               data.begin() + static_cast<std::ptrdiff_t>(at + element));
+  }
+  return out;
+}
+
+tinygltf::Model LoadModelFile(const std::string& path, std::vector<std::string>* notes) {
+  std::ifstream file(path, std::ios::binary);
+  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(file)),
+                                   std::istreambuf_iterator<char>());
+  tinygltf::Model model;
+  const std::string dir = fs::path(path).parent_path().string();
+  const std::optional<gltf::Failure> failure = gltf::LoadModel(bytes, &dir, &model, notes);
+  EXPECT_FALSE(failure) << path << ": " << (failure ? failure->message : "");
+  return model;
+}
+
+TEST(GltfIoMeshopt, GltfpackCompressedRobotBindsLikeTheOriginal) {
+  ENLIVEN_ASSETS(dir);
+  if (!*EnvOr("ENLIVEN_GLTFPACK", ENLIVEN_GLTFPACK_DEFAULT))
+    GTEST_SKIP() << "gltfpack not found (scripts/install-deps.sh test installs it)";
+  const fs::path robot = test::Asset(dir, "RobotExpressive/RobotExpressive.glb");
+  RigDesc original;
+  std::string error;
+  ASSERT_TRUE(LoadRigDescFromGltfFile(robot.string(), &original, &error)) << error;
+  auto parent_name = [](const RigDesc& d, const Bone& b) {
+    return b.parent >= 0 ? d.bones[b.parent].name : std::string("(root)");
+  };
+  // -cc: EXT_meshopt_compression at its higher ratio; -kn: keep named nodes as well.
+  for (const std::string options : {"-cc", "-cc -kn"}) {
+    SCOPED_TRACE(options);
+    const std::string packed =
+        Gltfpack(robot, options == "-cc" ? "robot_cc.glb" : "robot_cc_kn.glb", options);
+    ASSERT_FALSE(packed.empty());
+    RigDesc desc;
+    ASSERT_TRUE(LoadRigDescFromGltfFile(packed, &desc, &error)) << error;
+    EXPECT_NE(std::find(desc.source.extensions_used.begin(), desc.source.extensions_used.end(),
+                        "EXT_meshopt_compression"),
+              desc.source.extensions_used.end());
+    EXPECT_TRUE(std::any_of(
+        desc.source.notes.begin(), desc.source.notes.end(),
+        [](const std::string& n) { return n.rfind("EXT_meshopt_compression: decoded", 0) == 0; }));
+    // gltfpack keeps every skin joint, so the bones are the original's, with their parents.
+    ASSERT_EQ(desc.bones.size(), original.bones.size());
+    for (const Bone& bone : original.bones) {
+      const auto it = std::find_if(desc.bones.begin(), desc.bones.end(),
+                                   [&](const Bone& b) { return b.name == bone.name; });
+      ASSERT_NE(it, desc.bones.end()) << bone.name;
+      EXPECT_EQ(parent_name(desc, *it), parent_name(original, bone)) << bone.name;
+    }
+    EXPECT_EQ(desc.morph_names, original.morph_names);
+    ASSERT_EQ(desc.source.morph_meshes.size(), 1u);
+    EXPECT_EQ(desc.source.morph_meshes[0].attached_bone, "Head");
+    BuildRig(std::move(desc));  // fails the test when the rig does not build
+  }
+
+  // The decoded bytes are what gltfpack writes without compression (same quantization,
+  // same layout): every accessor, the inverse bind matrices and morph targets included.
+  const std::string plain = Gltfpack(robot, "robot_plain.glb", "");
+  const std::string compressed = Gltfpack(robot, "robot_c.glb", "-c");
+  ASSERT_FALSE(plain.empty() || compressed.empty());
+  std::vector<std::string> notes;
+  const tinygltf::Model a = LoadModelFile(plain, &notes);
+  const tinygltf::Model b = LoadModelFile(compressed, &notes);
+  ASSERT_EQ(a.accessors.size(), b.accessors.size());
+  // The index codec may rotate a triangle's corners (b, c, a for a, b, c: same triangle,
+  // same winding), so index accessors are compared with each triangle's smallest index first.
+  std::vector<bool> is_index(a.accessors.size(), false);
+  for (const tinygltf::Mesh& mesh : a.meshes)
+    for (const tinygltf::Primitive& primitive : mesh.primitives)
+      if (primitive.indices >= 0) is_index[primitive.indices] = true;
+  auto triangles = [](const tinygltf::Model& m, const tinygltf::Accessor& accessor) {
+    const std::vector<uint8_t> bytes = AccessorBytes(m, accessor);
+    const size_t size = bytes.size() / std::max<size_t>(accessor.count, 1);
+    std::vector<uint32_t> indices(accessor.count);
+    for (size_t i = 0; i < accessor.count; ++i) {
+      uint32_t v = 0;
+      std::memcpy(&v, bytes.data() + i * size, size);  // little-endian, 2 or 4 bytes
+      indices[i] = v;
+    }
+    for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+      uint32_t* tri = indices.data() + t;
+      while (tri[0] > tri[1] || tri[0] > tri[2]) std::rotate(tri, tri + 1, tri + 3);
+    }
+    return indices;
+  };
+  size_t compared = 0;
+  size_t index_accessors = 0;
+  for (size_t i = 0; i < a.accessors.size(); ++i) {
+    ASSERT_EQ(a.accessors[i].count, b.accessors[i].count) << i;
+    const std::vector<uint8_t> bytes_a = AccessorBytes(a, a.accessors[i]);
+    ASSERT_FALSE(bytes_a.empty()) << "accessor " << i;
+    if (is_index[i]) {
+      EXPECT_EQ(triangles(a, a.accessors[i]), triangles(b, b.accessors[i]))
+          << "index accessor " << i << " decodes to other triangles";
+      ++index_accessors;
+    } else {
+      EXPECT_TRUE(bytes_a == AccessorBytes(b, b.accessors[i]))
+          << "accessor " << i << " decodes differently";
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 100u);
+  EXPECT_GT(index_accessors, 10u);
+
+  // -cc adds the lossy filters (OCTAHEDRAL normals, QUATERNION rotations, EXPONENTIAL
+  // floats): their decode must come back to -c's values within the filters' precision.
+  const tinygltf::Model more = LoadModelFile(OutputPath("robot_cc.glb"), &notes);
+  ASSERT_EQ(more.accessors.size(), b.accessors.size());
+  std::vector<bool> filtered(more.bufferViews.size(), false);
+  for (size_t v = 0; v < more.bufferViews.size(); ++v) {
+    const auto ext = more.bufferViews[v].extensions.find("EXT_meshopt_compression");
+    filtered[v] = ext != more.bufferViews[v].extensions.end() && ext->second.Has("filter") &&
+                  ext->second.Get("filter").Get<std::string>() != "NONE";
+  }
+  size_t filtered_compared = 0;
+  for (size_t i = 0; i < more.accessors.size(); ++i) {
+    const tinygltf::Accessor& x = more.accessors[i];
+    const tinygltf::Accessor& y = b.accessors[i];
+    if (x.bufferView < 0 || !filtered[x.bufferView]) continue;
+    ASSERT_EQ(x.count, y.count) << i;
+    ASSERT_EQ(x.type, y.type) << i;
+    const int components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(x.type));
+    auto values = [&](const tinygltf::Model& m, const tinygltf::Accessor& acc) {
+      const std::vector<uint8_t> bytes = AccessorBytes(m, acc);
+      std::vector<float> out;
+      for (size_t at = 0; at < bytes.size();) {
+        if (acc.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+          float f = 0;
+          std::memcpy(&f, bytes.data() + at, 4);
+          out.push_back(f);
+          at += 4;
+        } else if (acc.componentType == TINYGLTF_COMPONENT_TYPE_SHORT) {
+          int16_t q = 0;
+          std::memcpy(&q, bytes.data() + at, 2);
+          out.push_back(std::max(q / 32767.0f, -1.0f));  // glTF normalized int16
+          at += 2;
+        } else if (acc.componentType == TINYGLTF_COMPONENT_TYPE_BYTE) {
+          out.push_back(std::max(static_cast<int8_t>(bytes[at]) / 127.0f, -1.0f));
+          at += 1;
+        } else {
+          return std::vector<float>();
+        }
+      }
+      return out;
+    };
+    const std::vector<float> vx = values(more, x);
+    const std::vector<float> vy = values(b, y);
+    ASSERT_FALSE(vx.empty()) << "accessor " << i;
+    ASSERT_EQ(vx.size(), vy.size()) << "accessor " << i;
+    for (size_t k = 0; k < vx.size(); ++k) {
+      // Quaternions may come back negated (the same rotation); compare per element.
+      const size_t first = k - k % static_cast<size_t>(components);
+      float sign = 1.0f;
+      if (components == 4) {
+        float dot = 0.0f;
+        for (int c = 0; c < 4; ++c) dot += vx[first + c] * vy[first + c];
+        sign = dot < 0.0f ? -1.0f : 1.0f;
+      }
+      // 8-bit octahedral normals are good to ~2/127; the others far better.
+      ASSERT_NEAR(sign * vx[k], vy[k], 0.03f * std::max(1.0f, std::fabs(vy[k])))
+          << "accessor " << i << " element " << k;
+    }
+    ++filtered_compared;
+  }
+  EXPECT_GE(filtered_compared, 3u) << "one accessor per filter at least";
 }
 
 // ---------------------------------------------------------------------------------------
