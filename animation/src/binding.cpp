@@ -526,6 +526,24 @@ RigBinding BindRig(const Rig& rig, const BindOverrides& overrides) {
   return b;
 }
 
+namespace {
+// A posture is not a facing: a head carried ahead of the hips, or shoulders a little
+// uneven, tilt the measured axes by a few degrees, while exporters put characters on their
+// model axes. Within 20 deg of an axis, the axis it is (the built-in character's head sits
+// 0.6 deg forward of its hips, which otherwise tilted every gaze by as much).
+glm::vec3 SnapToAxis(const glm::vec3& v) {
+  constexpr float kCos20 = 0.9396926f;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(v[k]) >= kCos20) {
+      glm::vec3 axis(0.0f);
+      axis[k] = v[k] > 0.0f ? 1.0f : -1.0f;
+      return axis;
+    }
+  }
+  return v;
+}
+}  // namespace
+
 RigFacing DetectFacing(const Rig& rig, const RigBinding& binding) {
   RigFacing f;
   const RigFormat format = rig.source().format;
@@ -584,8 +602,9 @@ RigFacing DetectFacing(const Rig& rig, const RigBinding& binding) {
   }
   // An up along the left (a degenerate rig) says nothing about facing.
   if (std::abs(glm::dot(up, left)) > 0.9f) return f;
-  f.forward = glm::normalize(glm::cross(left, up));
-  f.up = glm::normalize(up - f.forward * glm::dot(up, f.forward));
+  f.forward = SnapToAxis(glm::normalize(glm::cross(left, up)));
+  f.up = SnapToAxis(glm::normalize(up - f.forward * glm::dot(up, f.forward)));
+  f.up = glm::normalize(f.up - f.forward * glm::dot(f.up, f.forward));
   f.source = FacingSource::kGeometry;
   return f;
 }

@@ -72,6 +72,7 @@ enl_result LoadError(animation::GltfErrorKind kind, const std::string& error, co
   using animation::GltfErrorKind;
   const enl_result r = kind == GltfErrorKind::kIo            ? ENL_ERROR_IO
                        : kind == GltfErrorKind::kUnsupported ? ENL_ERROR_UNSUPPORTED
+                       : kind == GltfErrorKind::kOutOfMemory ? ENL_ERROR_OUT_OF_MEMORY
                                                              : ENL_ERROR_INVALID_DATA;
   return Fail(r, "%s: %s", fn, error.c_str());
 }

@@ -811,18 +811,28 @@ TEST(Facing, ScaledAndTurnedArmature) {
   EXPECT_NEAR(glm::dot(f.forward, f.up), 0.0f, 1e-5f);
 }
 
-TEST(Facing, UpIsMadeOrthogonalToForward) {
+TEST(Facing, APostureDoesNotTiltTheFacing) {
   RigBuilder rb = PlainHumanoid();
-  rb.desc().bones[5].rest.translation = {0, 0.1f, 0.1f};  // The head leans forward.
+  rb.desc().bones[5].rest.translation = {0, 0.1f, 0.1f};  // The head leans forward 8 deg.
   const Rig rig = rb.Build();
   const RigFacing f = DetectFacing(rig, BindRig(rig));
   EXPECT_EQ(f.source, FacingSource::kGeometry);
+  // Within 20 deg of the model axes the facing is the axes: a stoop is not a facing.
+  EXPECT_EQ(f.forward, glm::vec3(0, 0, 1));
+  EXPECT_EQ(f.up, glm::vec3(0, 1, 0));
+}
+
+TEST(Facing, ARigTurnedOffTheAxesKeepsItsExactFacing) {
+  RigBuilder rb = PlainHumanoid();
+  // The whole rig turned 40 deg about +Y at its root.
+  rb.desc().bones[0].rest.rotation = glm::angleAxis(glm::radians(40.0f), glm::vec3(0, 1, 0));
+  const Rig rig = rb.Build();
+  const RigFacing f = DetectFacing(rig, BindRig(rig));
+  EXPECT_EQ(f.source, FacingSource::kGeometry);
+  EXPECT_NEAR(f.forward.x, std::sin(glm::radians(40.0f)), 1e-4f);
+  EXPECT_NEAR(f.forward.z, std::cos(glm::radians(40.0f)), 1e-4f);
   EXPECT_NEAR(glm::dot(f.forward, f.up), 0.0f, 1e-5f);
-  EXPECT_NEAR(glm::length(f.forward), 1.0f, 1e-5f);
   EXPECT_NEAR(glm::length(f.up), 1.0f, 1e-5f);
-  // Forward is left x up, so it leans with the head (atan(0.1 / 0.7) = 8 deg down).
-  EXPECT_GT(f.forward.z, 0.98f);
-  EXPECT_LT(f.forward.y, -0.1f);
 }
 
 // ---- A real file ------------------------------------------------------------------------

@@ -125,8 +125,9 @@ TEST_F(CApiCharacter, RigFunctionsRejectBadInput) {
                fp);
     std::fclose(fp);
   }
-  EXPECT_FAILS(enl_rig_create_from_file(ctx, meshopt.c_str(), &rig), ENL_ERROR_UNSUPPORTED);
-  EXPECT_NE(std::string(enl_last_error()).find("EXT_meshopt_compression"), std::string::npos);
+  // A required extension never stops a rig from binding (binding needs nodes and names).
+  EXPECT_EQ(enl_rig_create_from_file(ctx, meshopt.c_str(), &rig), ENL_OK) << enl_last_error();
+  EXPECT_EQ(enl_rig_destroy(ctx, rig), ENL_OK);
   EXPECT_FAILS(enl_rig_destroy(nullptr, f.rig()), ENL_ERROR_INVALID_ARGUMENT);
   EXPECT_FAILS(enl_rig_destroy(ctx, enl_rig{0}), ENL_ERROR_INVALID_HANDLE);
   EXPECT_FAILS(enl_rig_destroy(ctx, enl_rig{12345}), ENL_ERROR_INVALID_HANDLE);
