@@ -547,9 +547,9 @@ TEST(ModelFk, ScaledVariantsBehaveAsTheOriginal) {
   }
 }
 
-// The facing -Z variant, told its facing, behaves as the original turned 180 degrees: with
-// the attention target turned too, the head ends up at the turned place and turns as far to
-// its left.
+// The facing -Z variant behaves as the original turned 180 degrees: with the attention
+// target turned too, the head ends up at the turned place and turns as far to its left. Its
+// facing is found from the skeleton (nobody tells it).
 void ExpectFacingBackBehavesTurned(const std::string& original, const std::string& label,
                                    const char* head_name) {
   std::string error;
@@ -577,10 +577,6 @@ void ExpectFacingBackBehavesTurned(const std::string& original, const std::strin
     desc.seed = 11;
     enl_character character{};
     ASSERT_EQ(enl_character_create(context, &desc, &character), ENL_OK) << enl_last_error();
-    const float forward[3] = {runs[r].forward.x, runs[r].forward.y, runs[r].forward.z};
-    const float up[3] = {0.0f, 1.0f, 0.0f};
-    ASSERT_EQ(enl_character_set_facing(context, character, forward, up), ENL_OK)
-        << enl_last_error();
     const float target[3] = {runs[r].target.x, runs[r].target.y, runs[r].target.z};
     ASSERT_EQ(enl_character_set_attention_target(context, character, target), ENL_OK);
     for (int frame = 0; frame < 180; ++frame)
@@ -603,20 +599,18 @@ void ExpectFacingBackBehavesTurned(const std::string& original, const std::strin
   EXPECT_NEAR(YawAboutDeg(head_forward[1], glm::vec3(0, 1, 0), runs[1].forward), yaw, 0.5);
 }
 
-// debug_robot has eye bones: the gaze starts from them, wherever the model faces.
-// DISABLED: fails too (head yaw 15.5 degrees instead of 18.1); the cause is not found yet (the
-// eye-offset one below does not apply to a rig with eye bones). Enable with the fix.
-TEST(ModelFk, DISABLED_FacingBackVariantBehavesTurnedWithEyeBones) {
+// debug_robot has eye bones: the gaze starts from them, wherever the model faces. (This
+// failed, 15.5 deg instead of 18.1, while the facing came from a tilted hips-to-head up.)
+TEST(ModelFk, FacingBackVariantBehavesTurnedWithEyeBones) {
   ENLIVEN_ASSETS(dir);
   ExpectFacingBackBehavesTurned(Asset(dir, "debug_robot_vrm/debug_robot.vrm").string(),
                                 "DebugRobot", "head");
 }
 
-// DISABLED: fails (head yaw 14.8 degrees instead of 21.9, head 0.014 off) because for a rig
-// without eye bones bridge/src/gaze_binding.cpp places the eyes at a model-space offset that
-// assumes the model faces +Z (kEyeFromHeadZ, not turned by enl_character_set_facing), so on a
-// model facing -Z (every VRM 0.x) the gaze starts from behind the head. Enable with the fix.
-TEST(ModelFk, DISABLED_FacingBackVariantBehavesTurnedWithoutEyeBones) {
+// Without eye bones the eyes' point is placed in front of the head along the rig's facing.
+// (This failed, 14.8 deg instead of 21.9, while that offset assumed +Z: on a model facing
+// -Z, every VRM 0.x, the gaze started from behind the head.)
+TEST(ModelFk, FacingBackVariantBehavesTurnedWithoutEyeBones) {
   ENLIVEN_ASSETS(dir);
   ExpectFacingBackBehavesTurned(Asset(dir, "RobotExpressive/RobotExpressive.glb").string(),
                                 "RobotExpressive", "Head");
