@@ -220,6 +220,7 @@ class BoneBinder {
       // Parents come first (Rig::Build), so a parent's depth is known.
       if (bones_[i].parent >= 0) depth_[i] = depth_[static_cast<size_t>(bones_[i].parent)] + 1;
     }
+    names::DropRigWideWords(&parsed_);
     out_.bone.fill(-1);
     out_.bone_source.fill(BindSource::kNone);
     ApplyOverrides(overrides);
@@ -570,6 +571,7 @@ RigFacing DetectFacing(const Rig& rig, const RigBinding& binding) {
   std::vector<ParsedName> parsed;
   parsed.reserve(rig.bones().size());
   for (const animation::Bone& bone : rig.bones()) parsed.push_back(names::ParseName(bone.name));
+  names::DropRigWideWords(&parsed);
   for (auto cores : {std::initializer_list<std::string_view>{"upperleg", "upleg", "thigh"},
                      std::initializer_list<std::string_view>{"foot"}})
     pairs.emplace_back(FindSided(rig, parsed, cores, Side::kLeft),

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <map>
 
 namespace enliven::animation::names {
 namespace {
@@ -105,6 +106,30 @@ ParsedName ParseName(std::string_view name) {
     }
   }
   return out;
+}
+
+void DropRigWideWords(std::vector<ParsedName>* names) {
+  for (const bool last : {true, false}) {
+    std::map<std::string, size_t> count;
+    for (const ParsedName& n : *names)
+      if (n.words.size() >= 2) ++count[last ? n.words.back() : n.words.front()];
+    std::string word;
+    size_t best = 0;
+    for (const auto& [w, c] : count)
+      if (c > best) best = c, word = w;
+    // At least half of all bones, and at least four of them: a small rig's names are all
+    // meaningful.
+    if (best < 4 || 2 * best < names->size()) continue;
+    for (ParsedName& n : *names) {
+      if (n.words.size() < 2 || (last ? n.words.back() : n.words.front()) != word) continue;
+      if (last)
+        n.words.pop_back();
+      else
+        n.words.erase(n.words.begin());
+      n.core.clear();
+      for (const std::string& w : n.words) n.core += w;
+    }
+  }
 }
 
 std::string MorphKey(std::string_view name) {

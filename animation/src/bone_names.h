@@ -33,6 +33,12 @@ struct ParsedName {
 /// Splits "mixamorig:LeftHandIndex1" into {left, [hand, index], "handindex", ["1"]}.
 ParsedName ParseName(std::string_view name);
 
+/// Takes out of every name a word that the exporter put on at least half of a rig's bones
+/// as their first or last word: Blender's armature suffix ("head_Armature",
+/// "upper_arm.l_Armature"), a character's name prefix ("Robot_Head"). Such a word says
+/// nothing about a bone's role and would hide every name from the alias lists.
+void DropRigWideWords(std::vector<ParsedName>* names);
+
 /// "eyeBlinkLeft", "eyeBlink_L", "EyeBlinkLeft", "eye_blink_left", "blendShape1.eyeBlinkLeft"
 /// and "ARKit_eyeBlinkLeft" all give "eyeblink|left": the morph's words without a mesh or
 /// exporter prefix, the side spelt out. "" when nothing is left.

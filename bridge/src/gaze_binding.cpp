@@ -105,10 +105,11 @@ GazeBinding MakeGazeBinding(const animation::Rig& rig, const animation::RigBindi
     g.eye[0] = position_in_p(bone[kGazeLeftEye]);
     g.eye[1] = position_in_p(bone[kGazeRightEye]);
   } else if (head && look.has_offset) {
-    // The file's own eye point (VRM offsetFromHeadBone), in the head bone's frame with
-    // the head's scale: the eyes sit either side of it.
+    // The file's own eye point (VRM offsetFromHeadBone, firstPersonBoneOffset): metres in
+    // the head bone's rigid frame (VRM forbids scale, so a scale the hierarchy gained since,
+    // a re-export's armature, must not stretch it). The eyes sit either side of it.
     const glm::vec3 mid = position_in_p(bone[kGazeHead]) +
-                          glm::mat3(to_p) * (glm::mat3(model[bone[kGazeHead]]) * look.offset_from_head);
+                          glm::inverse(p_rot) * (RigidRotation(model[bone[kGazeHead]]) * look.offset_from_head);
     g.eye[0] = mid + kHalfIpd * side;
     g.eye[1] = mid - kHalfIpd * side;
   } else {

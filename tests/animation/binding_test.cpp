@@ -355,6 +355,41 @@ TEST(Binding, EyeFoundBelowTheHeadByItsWord) {
 
 // Blender's leaf bones ("_end") and other helpers take no role, even where a name rule
 // would otherwise accept them.
+// Blender appends the armature's name to every bone on some exports (Godette:
+// "head_Armature", "upper_arm.l_Armature"); such a word on most bones says nothing about
+// their roles.
+TEST(Binding, AWordOnEveryBoneIsNotPartOfItsName) {
+  RigBuilder rb;
+  rb.Add("pelvis_Armature", "")
+      .Add("tummy_Armature", "pelvis_Armature")
+      .Add("chest_Armature", "tummy_Armature")
+      .Add("neck_Armature", "chest_Armature")
+      .Add("head_Armature", "neck_Armature");
+  for (const std::string s : {"l", "r"}) {
+    rb.Add("shoulder." + s + "_Armature", "chest_Armature")
+        .Add("upper_arm." + s + "_Armature", "shoulder." + s + "_Armature")
+        .Add("lowerarm." + s + "_Armature", "upper_arm." + s + "_Armature")
+        .Add("hand." + s + "_Armature", "lowerarm." + s + "_Armature");
+  }
+  const Rig rig = rb.Build();
+  const Expected want = {
+      {R::kHips, {"pelvis_Armature", S::kName}},
+      {R::kSpine, {"tummy_Armature", S::kStructure}},
+      {R::kChest, {"chest_Armature", S::kName}},
+      {R::kNeck, {"neck_Armature", S::kName}},
+      {R::kHead, {"head_Armature", S::kName}},
+      {R::kLeftShoulder, {"shoulder.l_Armature", S::kName}},
+      {R::kRightShoulder, {"shoulder.r_Armature", S::kName}},
+      {R::kLeftUpperArm, {"upper_arm.l_Armature", S::kName}},
+      {R::kRightUpperArm, {"upper_arm.r_Armature", S::kName}},
+      {R::kLeftLowerArm, {"lowerarm.l_Armature", S::kName}},
+      {R::kRightLowerArm, {"lowerarm.r_Armature", S::kName}},
+      {R::kLeftHand, {"hand.l_Armature", S::kName}},
+      {R::kRightHand, {"hand.r_Armature", S::kName}},
+  };
+  ExpectBinding(rig, BindRig(rig), want);
+}
+
 TEST(Binding, EndBonesTakeNoRole) {
   RigBuilder rb;
   rb.Add("Hips", "").Add("Neck", "Hips").Add("Head", "Neck");

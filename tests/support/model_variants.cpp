@@ -756,4 +756,18 @@ ValidatorReport RunGltfValidator(const fs::path& path) {
   return report;
 }
 
+std::set<std::string> ErrorCodes(const ValidatorReport& report) {
+  // validate_gltf.mjs prints one line per error: "  error CODE at POINTER: message".
+  std::set<std::string> codes;
+  std::istringstream lines(report.output);
+  std::string line;
+  while (std::getline(lines, line)) {
+    constexpr std::string_view kPrefix = "  error ";
+    if (line.compare(0, kPrefix.size(), kPrefix) != 0) continue;
+    const size_t end = line.find_first_of(" :", kPrefix.size());
+    codes.insert(line.substr(kPrefix.size(), end - kPrefix.size()));
+  }
+  return codes;
+}
+
 }  // namespace enliven::test

@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <glm/mat4x4.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -105,5 +106,8 @@ struct ValidatorReport {
 /// and ENLIVEN_GLTF_VALIDATOR_MODULES win over what CMake found; `ran` is false when node or
 /// the script is not configured.
 ValidatorReport RunGltfValidator(const std::filesystem::path& path);
+
+/// The distinct error codes of a report ("ACCESSOR_WEIGHTS_NON_NORMALIZED", ...).
+std::set<std::string> ErrorCodes(const ValidatorReport& report);
 
 }  // namespace enliven::test
