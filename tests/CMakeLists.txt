@@ -107,3 +107,29 @@ if(TARGET enliven_demo)
       COMMAND sh -c "\"$<TARGET_FILE:enliven_demo>\" --seconds 20 --out-dir \"${_demo_out}\" && \"${ENLIVEN_NODE_EXECUTABLE}\" \"${ENLIVEN_GLTF_VALIDATOR_SCRIPT}\" --modules \"${ENLIVEN_GLTF_VALIDATOR_MODULES}\" \"${_demo_out}/enliven_demo.glb\"")
   endif()
 endif()
+
+# The command line, as a user runs it: the report of a real model, a clear failure on a
+# folder, and a bake onto the model that the validator accepts.
+if(TARGET enliven_cli)
+  add_test(NAME cli.inspect_builtin COMMAND enliven_cli inspect builtin)
+  set_tests_properties(cli.inspect_builtin PROPERTIES
+    PASS_REGULAR_EXPRESSION "bones: 50 of 50 roles bound; face: 52 of 52 ARKit channels bound")
+  add_test(NAME cli.inspect_a_folder_fails COMMAND enliven_cli inspect ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(cli.inspect_a_folder_fails PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME cli.bad_arguments_fail COMMAND enliven_cli bake builtin --seconds -3)
+  set_tests_properties(cli.bad_arguments_fail PROPERTIES WILL_FAIL TRUE)
+  if(ENLIVEN_ASSETS_DIR)
+    set(_robot "${ENLIVEN_ASSETS_DIR}/RobotExpressive/RobotExpressive.glb")
+    add_test(NAME cli.inspect_robot COMMAND enliven_cli inspect "${_robot}")
+    set_tests_properties(cli.inspect_robot PROPERTIES
+      PASS_REGULAR_EXPRESSION "bone head <- Head \\[name\\].*drive morph Angry <- anger")
+    if(ENLIVEN_HAVE_VALIDATOR)
+      set(_baked "${CMAKE_CURRENT_BINARY_DIR}/output/cli_robot_bake.glb")
+      add_test(NAME cli.bake_robot_passes_the_validator
+        COMMAND sh -c "\"$<TARGET_FILE:enliven_cli>\" bake \"${_robot}\" -o \"${_baked}\" --seconds 3 --emotion anger --look 30 && \"${ENLIVEN_NODE_EXECUTABLE}\" \"${ENLIVEN_GLTF_VALIDATOR_SCRIPT}\" --modules \"${ENLIVEN_GLTF_VALIDATOR_MODULES}\" --json \"${_baked}\"")
+      # RobotExpressive itself carries ACCESSOR_WEIGHTS_NON_NORMALIZED; the bake adds none.
+      set_tests_properties(cli.bake_robot_passes_the_validator PROPERTIES
+        PASS_REGULAR_EXPRESSION "\"errorCodes\":\\[(\"ACCESSOR_WEIGHTS_NON_NORMALIZED\")?\\]")
+    endif()
+  endif()
+endif()
