@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -77,7 +78,17 @@ int Bake(const RigOptions& o, const BakeOptions& b) {
   for (const std::string& e : b.emotions) {
     const size_t eq = e.find('=');
     const std::string name = e.substr(0, eq);
-    const float v = eq == std::string::npos ? 1.0f : std::stof(e.substr(eq + 1));
+    float v = 1.0f;
+    if (eq != std::string::npos) {
+      char* end = nullptr;
+      const std::string value = e.substr(eq + 1);
+      v = std::strtof(value.c_str(), &end);
+      if (value.empty() || *end != '\0') {
+        std::fprintf(stderr, "enliven: --emotion %s: '%s' is not a number\n", e.c_str(), value.c_str());
+        enl_context_destroy(context);
+        return 1;
+      }
+    }
     if (enl_character_set_emotion_by_name(context, npc, name.c_str(), v) != ENL_OK)
       return fail("emotion");
   }
