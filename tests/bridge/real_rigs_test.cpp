@@ -52,6 +52,7 @@ struct Model {
   glm::vec3 facing;         ///< The original's facing, model space (what the file means).
   bool vrm;                 ///< VRM data: gltfpack drops it.
   bool humanoid;            ///< Head, neck, chest/shoulders and hands bind.
+  bool head;                ///< A head and neck bind (the Fox: a quadruped's).
   const char* blink_morph;  ///< A morph a blink moves ("" none).
   const char* anger_morph;  ///< A morph anger moves ("" none).
   const char* joy_morph;    ///< A morph joy moves ("" none).
@@ -60,10 +61,12 @@ struct Model {
 // Godette's FaceMesh: the VRM blink group moves blink_left/right; joy (VRM 0.x "joy") and
 // angry move its eyebrow and mouth targets (read from the file: tests assert what binds).
 const Model kModels[] = {
-    {"RobotExpressive", "RobotExpressive/RobotExpressive.glb", {0, 0, 1}, false, true, "", "Angry", ""},
-    {"Godette", "Godette_vrm/Godette_vrm_v4.vrm", {0, 0, -1}, true, true, "blink_left", "", ""},
-    {"DebugRobot", "debug_robot_vrm/debug_robot.vrm", {0, 0, 1}, true, true, "", "", ""},
-    {"CesiumMan", "CesiumMan/CesiumMan.glb", {0, 0, 1}, false, false, "", "", ""},
+    {"RobotExpressive", "RobotExpressive/RobotExpressive.glb", {0, 0, 1}, false, true, true, "", "Angry", ""},
+    {"Godette", "Godette_vrm/Godette_vrm_v4.vrm", {0, 0, -1}, true, true, true, "blink_left", "", ""},
+    {"DebugRobot", "debug_robot_vrm/debug_robot.vrm", {0, 0, 1}, true, true, true, "", "", ""},
+    {"Fox", "Fox/Fox.glb", {0, 0, 1}, false, false, true, "", "", ""},
+    // Unnamed joints: nothing binds; the character must still run, its report say so.
+    {"CesiumMan", "CesiumMan/CesiumMan.glb", {0, 0, 1}, false, false, false, "", "", ""},
 };
 
 struct Case {
@@ -200,9 +203,16 @@ TEST_P(RealRig, WhatBindsIsUsableAndDegradesWhereMissing) {
       EXPECT_STRNE(e.note, "") << e.channel;
     }
   }
+  if (c.model->head) {
+    for (const char* role : {"head", "neck"}) EXPECT_GE(RoleBone(role), 0) << role;
+  } else {
+    EXPECT_EQ(bones, 0);
+  }
   if (c.model->humanoid) {
-    for (const char* role : {"head", "neck", "leftUpperArm", "rightUpperArm", "leftHand", "rightHand"})
+    for (const char* role : {"leftUpperArm", "rightUpperArm", "leftHand", "rightHand"})
       EXPECT_GE(RoleBone(role), 0) << role;
+  }
+  if (c.model->head) {
     // The facing found is the file's (the -Z variant's is turned).
     EXPECT_NEAR(glm::dot(glm::vec3(info.forward[0], info.forward[1], info.forward[2]), facing_), 1.0f,
                 1e-3f);
@@ -219,7 +229,7 @@ TEST_P(RealRig, WhatBindsIsUsableAndDegradesWhereMissing) {
 }
 
 TEST_P(RealRig, HeadTurnsTowardATargetAtItsLeft) {
-  if (!GetParam().model->humanoid) GTEST_SKIP() << "no head binds on this model";
+  if (!GetParam().model->head) GTEST_SKIP() << "no head binds on this model";
   const int32_t head = RoleBone("head");
   ASSERT_GE(head, 0);
   const glm::vec3 up(0, 1, 0);
