@@ -25,21 +25,10 @@
 #include "enliven/animation/gltf_io.h"
 #include "gltf_glb.h"
 #include "support/assets.h"
+#include "support/model_variants.h"
 
 #ifndef ENLIVEN_TEST_OUTPUT_DIR
 #define ENLIVEN_TEST_OUTPUT_DIR "."
-#endif
-#ifndef ENLIVEN_NODE_DEFAULT
-#define ENLIVEN_NODE_DEFAULT ""
-#endif
-#ifndef ENLIVEN_GLTF_VALIDATOR_DEFAULT
-#define ENLIVEN_GLTF_VALIDATOR_DEFAULT ""
-#endif
-#ifndef ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT
-#define ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT ""
-#endif
-#ifndef ENLIVEN_GLTFPACK_DEFAULT
-#define ENLIVEN_GLTFPACK_DEFAULT ""
 #endif
 
 namespace enliven::animation {
@@ -108,50 +97,19 @@ float AccessorFloat(const Parsed& p, size_t accessor, size_t i, size_t c) {
 // ---------------------------------------------------------------------------------------
 // The validator, as a set of error codes.
 
-// Appended rather than concatenated: GCC 12 warns falsely (-Wrestrict) on '"' + s + '"'.
-std::string Quoted(const std::string& s) {
-  std::string quoted(1, '"');
-  quoted += s;
-  quoted += '"';
-  return quoted;
-}
-
 struct ValidatorReport {
   bool ran = false;
   std::set<std::string> codes;
   int errors = 0;
 };
 
+// The shared validator runner (tests/support/model_variants.h), with the error codes.
 ValidatorReport Validate(const std::string& path) {
+  const test::ValidatorReport r = test::RunGltfValidator(path);
   ValidatorReport report;
-  const char* node = test::EnvOrDefault("ENLIVEN_NODE", ENLIVEN_NODE_DEFAULT);
-  const char* script = test::EnvOrDefault("ENLIVEN_GLTF_VALIDATOR", ENLIVEN_GLTF_VALIDATOR_DEFAULT);
-  if (!*node || !*script) return report;
-  const char* modules =
-      test::EnvOrDefault("ENLIVEN_GLTF_VALIDATOR_MODULES", ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT);
-  std::string command = Quoted(node);
-  command += ' ';
-  command += Quoted(script);
-  command += " --json";
-  if (*modules) {
-    command += " --modules ";
-    command += Quoted(modules);
-  }
-  command += ' ';
-  command += Quoted(path);
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return report;
-  std::string out;
-  char buffer[4096];
-  for (size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
-  const int status = pclose(pipe);
-  const json result = json::parse(out, nullptr, false);
-  EXPECT_EQ(status, 0) << command << "\n" << out;
-  EXPECT_TRUE(result.is_object()) << command << "\n" << out;
-  if (status != 0 || !result.is_object()) return report;
-  report.ran = true;
-  report.errors = result["numErrors"];
-  for (const json& code : result["errorCodes"]) report.codes.insert(code.get<std::string>());
+  report.ran = r.ran;
+  report.errors = r.num_errors;
+  report.codes = test::ErrorCodes(r);
   return report;
 }
 
@@ -168,56 +126,6 @@ Rig LoadRig(const fs::path& path) {
   std::string error;
   EXPECT_TRUE(LoadRigDescFromGltfFile(path.string(), &desc, &error)) << error;
   Rig rig;
-  EXPECT_TRUE(Rig::Build(std::move(desc), &rig, &error)) << error;
-  return rig;
-}
-
-// Enliven's importer refuses required EXT_meshopt_compression, so the rig of a meshopt file
-// is made here as the importer would make it with no skin (every node a bone, targets named
-// by extras.targetNames): what the baker must cope with is the file's buffer layout.
-Rig RigFromJson(const fs::path& path) {
-  const json doc = Parse(path).doc;
-  RigDesc desc;
-  desc.name = "meshopt";
-  desc.source.path = path.string();
-  const size_t n = Count(doc, "nodes");
-  std::vector<int32_t> parent(n, -1);
-  for (size_t i = 0; i < n; ++i)
-    for (const json& child : doc["nodes"][i].value("children", json::array()))
-      parent[child.get<size_t>()] = static_cast<int32_t>(i);
-  std::unordered_set<std::string> morphs;
-  for (size_t i = 0; i < n; ++i) {
-    const json& node = doc["nodes"][i];
-    Bone bone;
-    bone.name = node.value("name", std::string()) + "_" + std::to_string(i);
-    bone.parent = parent[i];
-    bone.node = static_cast<int32_t>(i);
-    if (node.contains("translation"))
-      for (int k = 0; k < 3; ++k) bone.rest.translation[k] = node["translation"][k];
-    if (node.contains("rotation"))
-      bone.rest.rotation = glm::normalize(glm::quat(node["rotation"][3], node["rotation"][0],
-                                                    node["rotation"][1], node["rotation"][2]));
-    if (node.contains("scale"))
-      for (int k = 0; k < 3; ++k) bone.rest.scale[k] = node["scale"][k];
-    desc.bones.push_back(bone);
-    if (!node.contains("mesh")) continue;
-    const json& mesh = doc["meshes"][node["mesh"].get<size_t>()];
-    const size_t targets = Count(mesh["primitives"][0], "targets");
-    if (targets == 0) continue;
-    MorphMesh m;
-    m.node_index = static_cast<int32_t>(i);
-    m.mesh_index = node["mesh"];
-    for (size_t k = 0; k < targets; ++k) {
-      const json names = mesh.value("extras", json::object()).value("targetNames", json::array());
-      m.targets.push_back(k < names.size() ? names[k].get<std::string>()
-                                           : "target_" + std::to_string(k));
-      if (morphs.insert(m.targets.back()).second) desc.morph_names.push_back(m.targets.back());
-    }
-    desc.source.morph_meshes.push_back(m);
-  }
-  // Parents first, as Rig::Build wants them; bone names carry their node, so order is free.
-  Rig rig;
-  std::string error;
   EXPECT_TRUE(Rig::Build(std::move(desc), &rig, &error)) << error;
   return rig;
 }
@@ -382,19 +290,19 @@ INSTANTIATE_TEST_SUITE_P(
 // gltfpack -cc: buffer 0 is the BIN chunk of compressed data, buffer 1 an empty fallback.
 TEST(GltfAnimateMeshopt, BakesOntoAMeshoptFile) {
   ENLIVEN_ASSETS(dir);
-  const char* gltfpack = test::EnvOrDefault("ENLIVEN_GLTFPACK", ENLIVEN_GLTFPACK_DEFAULT);
-  if (!*gltfpack) GTEST_SKIP() << "gltfpack not found at configure time (set ENLIVEN_GLTFPACK)";
-  const std::string packed = OutputPath("gltf_animate_meshopt_input.glb");
-  const std::string command =
-      Quoted(gltfpack) + " -i " +
-      Quoted(test::Asset(dir, "RobotExpressive/RobotExpressive.glb").string()) + " -o " +
-      Quoted(packed) + " -cc > /dev/null";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  if (test::GltfpackExecutable().empty())
+    GTEST_SKIP() << "gltfpack not found at configure time (set ENLIVEN_GLTFPACK)";
+  std::string error;
+  const std::string packed = test::MakeGltfpackVariant(
+      test::Asset(dir, "RobotExpressive/RobotExpressive.glb"), "-cc", "gltf_animate_meshopt_input.glb",
+      &error);
+  ASSERT_FALSE(packed.empty()) << error;
   const json doc = Parse(packed).doc;
   ASSERT_TRUE(
       doc.value("extensionsRequired", json::array()).dump().find("EXT_meshopt_compression") !=
       std::string::npos);
-  CheckBake(RigFromJson(packed), packed, "meshopt", /*reimport=*/false);
+  // The importer decodes meshopt, so the bake is read back like any other.
+  CheckBake(LoadRig(packed), packed, "meshopt", /*reimport=*/true);
 }
 
 TEST(GltfAnimateErrors, RefusesWithoutThrowing) {

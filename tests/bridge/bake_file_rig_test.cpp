@@ -14,18 +14,10 @@
 
 #include "enliven/enliven.h"
 #include "support/assets.h"
+#include "support/model_variants.h"
 
 #ifndef ENLIVEN_TEST_OUTPUT_DIR
 #define ENLIVEN_TEST_OUTPUT_DIR "."
-#endif
-#ifndef ENLIVEN_NODE_DEFAULT
-#define ENLIVEN_NODE_DEFAULT ""
-#endif
-#ifndef ENLIVEN_GLTF_VALIDATOR_DEFAULT
-#define ENLIVEN_GLTF_VALIDATOR_DEFAULT ""
-#endif
-#ifndef ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT
-#define ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT ""
 #endif
 
 namespace {
@@ -33,43 +25,11 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// Appended rather than concatenated: GCC 12 warns falsely (-Wrestrict) on '"' + s + '"'.
-std::string Quoted(const std::string& s) {
-  std::string quoted(1, '"');
-  quoted += s;
-  quoted += '"';
-  return quoted;
-}
-
-// The validator's error codes for `path` (tests/tools/validate_gltf.mjs --json); `ran` is
-// false when the validator is not configured.
+// The validator's error codes for `path`; false when the validator is not configured.
 bool ErrorCodes(const std::string& path, std::set<std::string>* codes) {
-  const char* node = enliven::test::EnvOrDefault("ENLIVEN_NODE", ENLIVEN_NODE_DEFAULT);
-  const char* script =
-      enliven::test::EnvOrDefault("ENLIVEN_GLTF_VALIDATOR", ENLIVEN_GLTF_VALIDATOR_DEFAULT);
-  if (!*node || !*script) return false;
-  const char* modules = enliven::test::EnvOrDefault("ENLIVEN_GLTF_VALIDATOR_MODULES",
-                                                    ENLIVEN_GLTF_VALIDATOR_MODULES_DEFAULT);
-  std::string command = Quoted(node);
-  command += ' ';
-  command += Quoted(script);
-  command += " --json";
-  if (*modules) {
-    command += " --modules ";
-    command += Quoted(modules);
-  }
-  command += ' ';
-  command += Quoted(path);
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return false;
-  std::string out;
-  char buffer[4096];
-  for (size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
-  EXPECT_EQ(pclose(pipe), 0) << command << "\n" << out;
-  const json report = json::parse(out, nullptr, false);
-  EXPECT_TRUE(report.is_object()) << command << "\n" << out;
-  if (!report.is_object()) return false;
-  for (const json& code : report["errorCodes"]) codes->insert(code.get<std::string>());
+  const enliven::test::ValidatorReport report = enliven::test::RunGltfValidator(path);
+  if (!report.ran) return false;
+  *codes = enliven::test::ErrorCodes(report);
   return true;
 }
 
