@@ -147,12 +147,19 @@ typedef struct enl_rig {
  * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_CAPACITY, ENL_ERROR_OUT_OF_MEMORY. */
 ENL_API enl_result enl_rig_create_builtin(enl_context* context, enl_rig* out_rig);
 
-/** Loads a rig from a glTF 2.0 file (.gltf with its buffers, or .glb; VRM files are .glb).
- * Bones are the skin joints with their ancestors (all nodes when there is no skin);
- * morph targets are named by mesh.extras.targetNames or accessor names.
- * @param path UTF-8 path. The file is read during the call only.
- * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_IO, ENL_ERROR_INVALID_DATA,
- *   ENL_ERROR_UNSUPPORTED (e.g. a required extension), ENL_ERROR_CAPACITY. */
+/** Loads a rig from a glTF 2.0 file (.gltf with its buffers or data URIs, .glb, or a VRM
+ * 0.x / 1.0 .vrm) and binds Enliven's channels to it once: the VRM humanoid map, then the
+ * naming conventions of Mixamo, Ready Player Me, VRoid, Blender, Unreal and Unity and ARKit's
+ * spellings, then the hierarchy; rigs without ARKit targets get their own expressions and
+ * morphs driven (VRM presets, morphs named after emotions). Bones are the skin joints with
+ * their ancestors (all nodes when there is no skin). Compressed or extended files bind
+ * (EXT_meshopt_compression is decoded; other extensions are not needed to bind). Which way
+ * the rig faces and its scale are found from it. enl_rig_get_binding_report() says what bound
+ * (docs/bring_your_own_character.md). Same as enl_rig_create() without a mapping.
+ * @param path UTF-8 path. The file is read during the call (and again by a bake).
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_IO (missing, unreadable, a
+ *   directory), ENL_ERROR_INVALID_DATA (not glTF, truncated, wrong version, indices out of
+ *   range...), ENL_ERROR_CAPACITY, ENL_ERROR_OUT_OF_MEMORY. */
 ENL_API enl_result enl_rig_create_from_file(enl_context* context, const char* path,
                                             enl_rig* out_rig);
 
@@ -257,8 +264,8 @@ typedef struct enl_character_desc {
                                   [Limit: 0..60; negative refused] */
 } enl_character_desc;
 
-/** Creates a character on a rig and binds Enliven's channels to the rig's morph targets
- * and bones by name, once. Its pose starts at rest (all weights 0).
+/** Creates a character on a rig (bound when the rig was made), facing the way the rig
+ * faces. Its pose starts at rest (all weights 0).
  * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE (rig),
  *   ENL_ERROR_CAPACITY, ENL_ERROR_OUT_OF_MEMORY. */
 ENL_API enl_result enl_character_create(enl_context* context, const enl_character_desc* desc,
