@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -80,12 +81,17 @@ std::string CaseName(const testing::TestParamInfo<Case>& info) {
   return std::string(info.param.model->label) + "_" + VariantName(info.param.variant);
 }
 
-std::vector<Case> AllCases() {
+enum class Needs { kNothing, kHead, kHumanoid };
+
+/// Every variant of the models that have what a test needs (so that no case is a skip).
+std::vector<Case> Cases(Needs needs) {
   std::vector<Case> out;
-  for (const Model& m : kModels)
+  for (const Model& m : kModels) {
+    if ((needs == Needs::kHead && !m.head) || (needs == Needs::kHumanoid && !m.humanoid)) continue;
     for (Variant v : {Variant::kOriginal, Variant::kScale001, Variant::kScale100,
                       Variant::kFacingBack, Variant::kGltfpack})
       out.push_back({&m, v});
+  }
   return out;
 }
 
@@ -228,8 +234,11 @@ TEST_P(RealRig, WhatBindsIsUsableAndDegradesWhereMissing) {
          std::to_string(info.forward[2]) + ")");
 }
 
-TEST_P(RealRig, HeadTurnsTowardATargetAtItsLeft) {
-  if (!GetParam().model->head) GTEST_SKIP() << "no head binds on this model";
+// The same on the models that have a head (and neck), and on the humanoid ones.
+class RealRigWithHead : public RealRig {};
+class RealHumanoid : public RealRig {};
+
+TEST_P(RealRigWithHead, HeadTurnsTowardATargetAtItsLeft) {
   const int32_t head = RoleBone("head");
   ASSERT_GE(head, 0);
   const glm::vec3 up(0, 1, 0);
@@ -279,8 +288,7 @@ TEST_P(RealRig, EyesStayNearStraightWithNoTarget) {
          (eye >= 0 ? " (eye bones, FK)" : " (no eye bones)"));
 }
 
-TEST_P(RealRig, BreathingMovesTheShouldersByMillimetres) {
-  if (!GetParam().model->humanoid) GTEST_SKIP() << "no chest or shoulder binds on this model";
+TEST_P(RealHumanoid, BreathingMovesTheShouldersByMillimetres) {
   const enl_character npc = NewCharacter(11);
   ASSERT_EQ(enl_character_set_idle_noise(context_, npc, 0.0f, 1.0f), ENL_OK);  // breathing alone
   // The upper arm's origin: it moves with the chest's breathing pitch and the shoulder's lift.
@@ -303,11 +311,19 @@ TEST_P(RealRig, BreathingMovesTheShouldersByMillimetres) {
          " mm (model " + std::to_string(height_) + " tall; " + std::to_string(mm) + " mm at 1.7 m)");
 }
 
-TEST_P(RealRig, FingersCurlWhenTheHandsGrip) {
-  if (!GetParam().model->humanoid) GTEST_SKIP() << "no hand binds on this model";
+TEST_P(RealHumanoid, FingersCurlWhenTheHandsGrip) {
   int32_t finger = RoleBone("leftIndexProximal");
   if (finger < 0) finger = RoleBone("leftMiddleProximal");
-  if (finger < 0) GTEST_SKIP() << "no finger bones bind";  // (gltfpack drops debug_robot's fingers)
+  if (finger < 0) {
+    // Only a file without finger bones may bind none (gltfpack drops debug_robot's).
+    for (const animation::Bone& b : rig_.bones()) {
+      std::string lower;
+      for (char ch : b.name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      EXPECT_EQ(lower.find("index"), std::string::npos) << "finger bone " << b.name << " did not bind";
+    }
+    Report("no finger bones in this file; none bound");
+    return;
+  }
   const enl_character npc = NewCharacter(13);
   ASSERT_EQ(enl_character_set_grip(context_, npc, ENL_HAND_LEFT, 0.0f), ENL_OK);
   Run(1.0f);
@@ -388,7 +404,9 @@ TEST_P(RealRig, ABakeOntoTheModelAddsNoValidatorError) {
          std::to_string(after.num_errors) + " in the bake");
 }
 
-INSTANTIATE_TEST_SUITE_P(Assets, RealRig, testing::ValuesIn(AllCases()), CaseName);
+INSTANTIATE_TEST_SUITE_P(Assets, RealRig, testing::ValuesIn(Cases(Needs::kNothing)), CaseName);
+INSTANTIATE_TEST_SUITE_P(Assets, RealRigWithHead, testing::ValuesIn(Cases(Needs::kHead)), CaseName);
+INSTANTIATE_TEST_SUITE_P(Assets, RealHumanoid, testing::ValuesIn(Cases(Needs::kHumanoid)), CaseName);
 
 }  // namespace
 }  // namespace enliven::test
