@@ -2,8 +2,11 @@
 // SPDX-License-Identifier: MIT
 #include "enliven/animation/default_character.h"
 
+#include <algorithm>
+#include <array>
 #include <glm/geometric.hpp>
 #include <string>
+#include <string_view>
 
 #include "character_parts.h"
 
@@ -88,13 +91,21 @@ RigDesc MakeDefaultCharacterDesc() {
   const SkeletonLayout skeleton = MakeSkeletonLayout();
   RigDesc desc;
   desc.name = "enliven_default_character";
-  // Bones in BoneRole order, so a role's index is its bone index (Rig::Build reorders).
+  // One bone per role, in BoneRole order, but for the ring and little fingers: the built-in
+  // hand has three fingers (docs/built_in_character.md), so those roles stay unbound and
+  // cost nothing per frame. The skin refers to roles; bone_of_role maps them.
+  std::array<int32_t, kBoneRoleCount> bone_of_role;
+  bone_of_role.fill(-1);
   for (int i = 0; i < kBoneRoleCount; ++i) {
     const auto role = static_cast<BoneRole>(i);
+    const std::string_view name = BoneRoleName(role);
+    if (name.find("Ring") != std::string_view::npos || name.find("Little") != std::string_view::npos)
+      continue;
+    bone_of_role[static_cast<size_t>(i)] = static_cast<int32_t>(desc.bones.size());
     const int32_t parent = skeleton.parent[Index(role)];
     Bone bone;
-    bone.name = std::string(BoneRoleName(role));
-    bone.parent = parent;
+    bone.name = std::string(name);
+    bone.parent = parent < 0 ? -1 : bone_of_role[static_cast<size_t>(parent)];
     bone.rest.translation =
         skeleton.position[Index(role)] -
         (parent < 0 ? glm::vec3(0.0f) : skeleton.position[static_cast<size_t>(parent)]);
@@ -112,6 +123,8 @@ RigDesc MakeDefaultCharacterDesc() {
   mesh.normals = VertexNormals(mesh.positions, mesh.indices);
   mesh.colors = std::move(g.colors);
   mesh.joints = std::move(g.joints);
+  for (glm::u16vec4& j : mesh.joints)
+    for (int k = 0; k < 4; ++k) j[k] = static_cast<uint16_t>(std::max(bone_of_role[j[k]], 0));
   mesh.weights = std::move(g.weights);
   const MorphNormalSolver normals(mesh.positions, mesh.indices);
   std::vector<std::vector<glm::vec3>> deltas = MakeFaceMorphs(g);

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "enliven/animation/channels.h"
@@ -102,22 +103,31 @@ std::optional<size_t> FirstHit(const glm::vec3& origin, const glm::vec3& dir,
   return hit;
 }
 
+// The built-in hand has thumb, index and middle fingers only: no bone for the ring and
+// little fingers' roles.
+bool BuiltInHasRole(BoneRole role) {
+  const std::string_view name = BoneRoleName(role);
+  return name.find("Ring") == std::string_view::npos && name.find("Little") == std::string_view::npos;
+}
+
 TEST(DefaultCharacter, BuildsAsARig) {
   Rig rig;
   std::string error;
   ASSERT_TRUE(Rig::Build(MakeDefaultCharacterDesc(), &rig, &error)) << error;
-  EXPECT_EQ(rig.bones().size(), static_cast<size_t>(kBoneRoleCount));
+  EXPECT_EQ(rig.bones().size(), static_cast<size_t>(kBoneRoleCount - 12));
   EXPECT_EQ(rig.morph_names().size(), static_cast<size_t>(kMorphChannelCount));
   ASSERT_NE(rig.mesh(), nullptr);
   for (int i = 0; i < kBoneRoleCount; ++i)
-    EXPECT_GE(rig.FindBone(BoneRoleName(static_cast<BoneRole>(i))), 0)
+    EXPECT_EQ(rig.FindBone(BoneRoleName(static_cast<BoneRole>(i))) >= 0,
+              BuiltInHasRole(static_cast<BoneRole>(i)))
         << BoneRoleName(static_cast<BoneRole>(i));
 }
 
 TEST(DefaultCharacter, HasOneBonePerRoleInASensibleHierarchy) {
-  ASSERT_EQ(Desc().bones.size(), static_cast<size_t>(kBoneRoleCount));
+  ASSERT_EQ(Desc().bones.size(), static_cast<size_t>(kBoneRoleCount - 12));
   for (int i = 0; i < kBoneRoleCount; ++i)
-    EXPECT_GE(BoneIndex(static_cast<BoneRole>(i)), 0) << BoneRoleName(static_cast<BoneRole>(i));
+    EXPECT_EQ(BoneIndex(static_cast<BoneRole>(i)) >= 0, BuiltInHasRole(static_cast<BoneRole>(i)))
+        << BoneRoleName(static_cast<BoneRole>(i));
   using R = BoneRole;
   EXPECT_EQ(ParentName(R::kRoot), "<none>");
   EXPECT_EQ(ParentName(R::kHips), "root");
