@@ -18,6 +18,8 @@ option(ENLIVEN_BUILD_DEMOS "Build the demo programs" ON)
 option(ENLIVEN_BUILD_TOOLS "Build the enliven command line" ON)
 set(ENLIVEN_ASSETS_DIR "" CACHE PATH
     "Folder of third-party test models (shared/assets); tests that need it skip when empty")
+option(ENLIVEN_BUILD_FUZZERS
+       "Build the libFuzzer targets (tests/fuzz) and instrument the libraries; Clang only" OFF)
 
 # Every dependency is a Debian package (scripts/install-deps.sh); nothing is vendored
 # or downloaded at build time.
@@ -46,9 +48,30 @@ if(ENLIVEN_BUILD_DEMOS OR ENLIVEN_BUILD_TOOLS)
   find_package(CLI11 CONFIG REQUIRED)
 endif()
 
+# libFuzzer is Clang's: with another compiler the option says so and builds as usual.
+set(ENLIVEN_FUZZ OFF)
+if(ENLIVEN_BUILD_FUZZERS)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(ENLIVEN_FUZZ ON)
+    # Every library (and tinygltf, nlohmann-json and muParser code compiled into them) gets
+    # coverage edges for libFuzzer and address/undefined checks; only the fuzz targets link
+    # libFuzzer's main. UB aborts so that libFuzzer reports it as a crash.
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+                        -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+    add_link_options(-fsanitize=address,undefined)
+  else()
+    message(WARNING "ENLIVEN_BUILD_FUZZERS needs Clang (libFuzzer); the C++ compiler is "
+                    "${CMAKE_CXX_COMPILER_ID}: the fuzz targets are skipped")
+  endif()
+endif()
+
 add_subdirectory(animation)
 add_subdirectory(mood)
 add_subdirectory(bridge)
+
+if(ENLIVEN_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(ENLIVEN_BUILD_DEMOS)
   add_subdirectory(demos)

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "c_api_checks.h"
+#include "c_api_rig_internal.h"
 #include "enliven/animation/default_character.h"
 #include "enliven/animation/gltf_io.h"
 #include "rig_mapping.h"
@@ -121,6 +122,16 @@ enl_result CreateRig(enl_context* context, const enl_rig_desc* desc, enl_rig* ou
   } catch (...) {
     return Fail(ENL_ERROR_INVALID_DATA, "%s: '%s': unexpected failure", fn, desc->path);
   }
+}
+
+enl_result CreateRigFromDesc(enl_context* context, animation::RigDesc desc,
+                             const RigMappingDesc* mapping, enl_rig* out_rig) {
+  return Guarded("CreateRigFromDesc", [&]() -> enl_result {
+    constexpr const char* fn = "CreateRigFromDesc";
+    ENL_TRY(CheckContext(context, fn));
+    ENL_TRY(CheckPointer(out_rig, "out_rig", fn));
+    return AddRigEntry(context, std::move(desc), mapping, fn, out_rig, nullptr);
+  });
 }
 
 }  // namespace enliven::bridge
