@@ -33,6 +33,16 @@ class Parser {
       // e.byte counts the characters read, the offending one included.
       return FailAt(e.byte > 0 ? e.byte - 1 : 0, JsonIndex::PathAt(text_, e.byte > 0 ? e.byte - 1 : 0),
                     "JSON syntax error: " + std::string(e.what()));
+    } catch (const Json::out_of_range& e) {
+      // A number past a double's range (error 406) comes without a position, but the
+      // message quotes the number: point at its first occurrence.
+      const std::string what = e.what();
+      const size_t open = what.find('\''), close = what.rfind('\'');
+      size_t at = open != std::string::npos && close > open
+                      ? text_.find(std::string_view(what).substr(open + 1, close - open - 1))
+                      : std::string_view::npos;
+      if (at == std::string_view::npos) at = 0;
+      return FailAt(at, JsonIndex::PathAt(text_, at), "JSON number out of range: " + what);
     }
     index_.emplace(text_);
     if (!doc.is_object()) return Fail("", "a mapping is a JSON object");

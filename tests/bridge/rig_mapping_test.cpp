@@ -12,6 +12,7 @@
 
 #include "enliven/enliven.h"
 #include "face_retarget.h"
+#include "rig_mapping.h"
 #include "support/assets.h"
 
 namespace enliven::test {
@@ -178,6 +179,25 @@ TEST(RigMapping, BadMappingsAreRefusedWithTheirPosition) {
     EXPECT_NE(std::strstr(enl_last_error(), c.says), nullptr) << enl_last_error();
     EXPECT_NE(std::strstr(enl_last_error(), "test_mapping.json"), nullptr) << enl_last_error();
   }
+}
+
+// Found by fuzz_mapping (tests/fuzz): a number too large for a double made nlohmann-json
+// throw out_of_range, which the parser did not catch. Now refused, with the number's position.
+TEST(RigMapping, ANumberPastADoublesRangeIsRefusedWithItsPosition) {
+  for (const char* text : {"2299222e442=\"", "{\"facing\": {\"forward\": [1e999, 0, 0]}}"}) {
+    bridge::RigMappingDesc mapping;
+    bridge::MappingError error;
+    bool ok = true;
+    EXPECT_NO_THROW(ok = bridge::ParseRigMapping(text, "fuzz.json", &mapping, &error)) << text;
+    EXPECT_FALSE(ok) << text;
+    EXPECT_NE(error.message.find("number out of range"), std::string::npos) << error.message;
+    EXPECT_EQ(error.line, 1) << text;
+  }
+  bridge::RigMappingDesc mapping;
+  bridge::MappingError error;
+  EXPECT_FALSE(bridge::ParseRigMapping("{\"facing\": {\"forward\": [1e999, 0, 0]}}", "m", &mapping,
+                                       &error));
+  EXPECT_EQ(error.column, 25) << bridge::FormatMappingError(error);  // at "1e999"
 }
 
 TEST(RigMapping, MappingFilesAreReadAndBadPathsAreIoErrors) {
