@@ -3,12 +3,17 @@
 # The two commands of the README. Each installs what is missing, configures and builds.
 #   make demo   run the demo on the built-in character (writes build/demo/)
 #   make test   build everything and run every test
+#   make fuzz   build the libFuzzer targets (Clang) in build-fuzz/ and run each for
+#               FUZZ_SECONDS (default 60) on its corpus
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 # Third-party test models beside the project (shared/assets); tests skip without them.
 ASSETS_DIR ?= $(abspath $(wildcard ../shared/assets))
 
-.PHONY: demo test build-demo build-test bench clean
+FUZZ_BUILD_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 60
+
+.PHONY: demo test build-demo build-test bench fuzz clean
 
 demo: build-demo
 	$(BUILD_DIR)/demos/enliven_demo --out-dir $(BUILD_DIR)/demo
@@ -30,5 +35,9 @@ build-test:
 	  -DENLIVEN_BUILD_BENCHMARKS=ON -DENLIVEN_ASSETS_DIR="$(ASSETS_DIR)"
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
+fuzz:
+	BUILD_DIR=$(FUZZ_BUILD_DIR) FUZZ_SECONDS=$(FUZZ_SECONDS) ASSETS_DIR="$(ASSETS_DIR)" \
+	  JOBS=$(JOBS) scripts/fuzz-smoke.sh
+
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(FUZZ_BUILD_DIR)

@@ -4,6 +4,7 @@
 # Installs what the build needs from Debian's packages, and only what is missing.
 #   scripts/install-deps.sh runtime   # what the demo needs
 #   scripts/install-deps.sh test      # plus test tools and the glTF validator (npm)
+#   scripts/install-deps.sh fuzz      # plus Clang 14 and its libFuzzer/sanitizer runtimes
 set -euo pipefail
 
 what="${1:-test}"
@@ -17,6 +18,10 @@ if [[ "$what" == "test" ]]; then
   # Node and npm run the Khronos glTF validator; a machine that has node already keeps it.
   command -v node >/dev/null 2>&1 || packages+=(nodejs)
   command -v npm >/dev/null 2>&1 || packages+=(npm)
+fi
+if [[ "$what" == "fuzz" ]]; then
+  # libFuzzer and the ASan/UBSan runtimes ship in libclang-rt-14-dev.
+  packages+=(clang-14 libclang-rt-14-dev)
 fi
 
 missing=()
