@@ -4,11 +4,17 @@
 // tests/fuzz/seeds/<target>/, the built-in profile JSON, the built-in character as a .glb,
 // and the third-party models of ENLIVEN_ASSETS_DIR (never copied into the repository).
 // A file already in a corpus is left as it is, so a corpus grown by earlier runs is kept.
+// Models are seeded slim: their JSON with every buffer replaced by 4 bytes, as a .gltf and
+// as a .glb. The importer needs only nodes, skins, names and the VRM extensions, so they
+// still load and bind, and at kilobytes rather than megabytes libFuzzer runs them hundreds
+// of times faster.
 //   make_seeds OUT_DIR SEEDS_DIR [ASSETS_DIR]
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <algorithm>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -16,6 +22,7 @@
 #include "enliven/animation/default_character.h"
 #include "enliven/animation/gltf_io.h"
 #include "enliven/enliven.h"
+#include "nlohmann/json.hpp"
 
 namespace fs = std::filesystem;
 
@@ -29,6 +36,54 @@ bool Write(const fs::path& path, const void* data, size_t size) {
   std::ofstream out(path, std::ios::binary);
   out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
   return static_cast<bool>(out);
+}
+
+std::vector<uint8_t> ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<uint8_t>(std::istreambuf_iterator<char>(in), {});
+}
+
+uint32_t Le32(const uint8_t* p) {
+  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+}
+void PutLe32(std::vector<uint8_t>* out, uint32_t v) {
+  for (int k = 0; k < 4; ++k) out->push_back(static_cast<uint8_t>(v >> (8 * k)));
+}
+
+// Writes <stem>.slim.gltf and <stem>.slim.glb from a .glb/.vrm or a .gltf (glTF 2.0
+// spec 4.4: 12-byte header, then chunks of length, type, data padded to 4 bytes).
+bool WriteSlim(const std::vector<uint8_t>& bytes, const fs::path& dir, const std::string& stem) {
+  std::string text;
+  if (bytes.size() >= 20 && std::equal(bytes.begin(), bytes.begin() + 4, "glTF")) {
+    const uint32_t length = Le32(&bytes[12]);
+    if (length > bytes.size() - 20) return false;
+    text.assign(bytes.begin() + 20, bytes.begin() + 20 + length);
+  } else {
+    text.assign(bytes.begin(), bytes.end());
+  }
+  nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
+  if (!doc.is_object()) return false;
+  if (doc.contains("buffers") && doc["buffers"].is_array())
+    for (auto& b : doc["buffers"]) b = {{"byteLength", 4}, {"uri", "data:application/octet-stream;base64,AAAAAA=="}};
+  const std::string gltf = doc.dump();
+  bool ok = Write(dir / (stem + ".slim.gltf"), gltf.data(), gltf.size());
+  // The .glb: buffer 0 is the BIN chunk (no uri), the others stay data URIs.
+  if (doc.contains("buffers") && doc["buffers"].is_array() && !doc["buffers"].empty())
+    doc["buffers"][0] = {{"byteLength", 4}};
+  std::string json = doc.dump();
+  while (json.size() % 4) json.push_back(' ');
+  std::vector<uint8_t> glb;
+  const uint8_t magic[] = {'g', 'l', 'T', 'F'};
+  glb.insert(glb.end(), magic, magic + 4);
+  PutLe32(&glb, 2);
+  PutLe32(&glb, static_cast<uint32_t>(12 + 8 + json.size() + 8 + 4));
+  PutLe32(&glb, static_cast<uint32_t>(json.size()));
+  PutLe32(&glb, 0x4E4F534Au);  // "JSON"
+  glb.insert(glb.end(), json.begin(), json.end());
+  PutLe32(&glb, 4);
+  PutLe32(&glb, 0x004E4942u);  // "BIN"
+  PutLe32(&glb, 0);
+  return Write(dir / (stem + ".slim.glb"), glb.data(), glb.size()) && ok;
 }
 
 void CopyInto(const fs::path& from, const fs::path& dir) {
@@ -63,7 +118,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "make_seeds: built-in character: %s\n", error.c_str());
     return 1;
   }
-  ok = Write(out / "fuzz_gltf" / "builtin_character.glb", glb.data(), glb.size()) && ok;
+  ok = WriteSlim(glb, out / "fuzz_gltf", "builtin_character") && ok;
 
   if (argc > 3 && argv[3][0] != '\0') {
     std::error_code ec;
@@ -71,8 +126,9 @@ int main(int argc, char** argv) {
          !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
       const fs::path& p = it->path();
       const std::string ext = p.extension().string();
-      if (it->is_regular_file() && (ext == ".glb" || ext == ".gltf" || ext == ".vrm"))
-        CopyInto(p, out / "fuzz_gltf");
+      if (it->is_regular_file() && (ext == ".glb" || ext == ".gltf" || ext == ".vrm") &&
+          !WriteSlim(ReadFile(p), out / "fuzz_gltf", p.stem().string()))
+        std::fprintf(stderr, "make_seeds: %s: not a glTF, skipped\n", p.c_str());
     }
     if (ec) std::fprintf(stderr, "make_seeds: %s: %s\n", argv[3], ec.message().c_str());
   }
