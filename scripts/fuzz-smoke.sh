@@ -33,7 +33,7 @@ for t in "${targets[@]}"; do
   rc=0
   "$fuzz_dir/$t" -max_total_time="$seconds" -print_final_stats=1 -rss_limit_mb=4096 \
     -artifact_prefix="$fuzz_dir/crashes/$t-" "$fuzz_dir/corpus/$t" >"$fuzz_dir/$t.log" 2>&1 || rc=$?
-  grep -E "^#[0-9]+ +DONE|^stat::number_of_executed_units|^stat::average_exec_per_sec|ERROR:|SUMMARY:|violated" \
+  grep -E "^#[0-9]+[[:space:]]+DONE|^stat::number_of_executed_units|^stat::average_exec_per_sec|ERROR:|SUMMARY:|violated" \
     "$fuzz_dir/$t.log" || true
   if [[ $rc -ne 0 ]]; then
     echo "fuzz-smoke: $t failed (exit $rc); see $fuzz_dir/$t.log and $fuzz_dir/crashes/" >&2
