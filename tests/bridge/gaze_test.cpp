@@ -8,10 +8,14 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "enliven/animation/gltf_io.h"
 #include "enliven/animation/random.h"
 #include "enliven/animation/saccades.h"
+#include "c_api_rig_internal.h"
 #include "support/character_fixture.h"
 #include "support/pose_fk.h"
 
@@ -731,6 +735,53 @@ TEST(GazeApi, RefusesBadInput) {
   EXPECT_EQ(enl_context_set_gaze_desc(nullptr, &good), ENL_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(enl_context_set_gaze_desc(ctx, nullptr), ENL_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(enl_context_get_gaze_desc(ctx, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+}
+
+// Found by fuzz_gltf (tests/fuzz): an eye bone with a zero scale on one axis (how glTF files
+// hide a node) under a rotated head gave NaN bone rotations: the eye's frame normalised a
+// zero column. Its frame now comes from the other two axes.
+TEST(Gaze, AZeroScaledEyeUnderARotatedHeadKeepsEveryRotationUnit) {
+  const std::string gltf = R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+ "nodes": [{"name": "Hips", "children": [1], "translation": [0, 1, 0]},
+           {"name": "Spine", "children": [2], "translation": [0, 0.2, 0]},
+           {"name": "Head", "children": [3, 4], "rotation": [0, 0, 2, 1]},
+           {"name": "LeftEye", "translation": [0.03, 0.05, 0.08]},
+           {"name": "RightEye", "translation": [-0.03, 0.05, 0.08], "scale": [0, 1, 1]}],
+ "extensionsUsed": ["VRMC_vrm"],
+ "extensions": {"VRMC_vrm": {"specVersion": "1.0", "humanoid": {"humanBones": {"hips": {"node": 0},
+   "head": {"node": 2}, "leftEye": {"node": 3}}}, "lookAt": {"type": "bone"}}}})";
+  animation::RigDesc desc;
+  std::string error;
+  ASSERT_TRUE(animation::LoadRigDescFromGltfMemory(
+      std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(gltf.data()), gltf.size()), &desc,
+      &error))
+      << error;
+  enl_context* ctx = nullptr;
+  ASSERT_EQ(enl_context_create(nullptr, &ctx), ENL_OK);
+  enl_rig rig{};
+  ASSERT_EQ(bridge::CreateRigFromDesc(ctx, std::move(desc), nullptr, &rig), ENL_OK)
+      << enl_last_error();
+  enl_character_desc cd{};
+  cd.rig = rig;
+  cd.seed = 1;
+  enl_character c{};
+  ASSERT_EQ(enl_character_create(ctx, &cd, &c), ENL_OK);
+  const float target[3] = {0.5f, 1.6f, 1.0f};
+  ASSERT_EQ(enl_character_set_attention_target(ctx, c, target), ENL_OK);
+  uint32_t n = 0;
+  ASSERT_EQ(enl_character_get_bone_count(ctx, c, &n), ENL_OK);
+  ASSERT_GT(n, 0u);
+  std::vector<enl_bone_pose> poses(n);
+  for (float dt : {0.0f, 1.0f / 60.0f, 0.5f}) {
+    ASSERT_EQ(enl_character_update(ctx, c, dt), ENL_OK);
+    ASSERT_EQ(enl_character_get_bone_poses(ctx, c, ENL_BONE_SPACE_LOCAL, poses.data(), n), ENL_OK);
+    for (const enl_bone_pose& p : poses) {
+      const float* q = p.rotation;
+      EXPECT_NEAR(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]), 1.0f, 1e-3f)
+          << "bone " << p.bone_index << " at dt " << dt;
+    }
+  }
+  enl_context_destroy(ctx);
 }
 
 }  // namespace
