@@ -66,13 +66,6 @@ constexpr FingerRole kFingerRoles[] = {
 
 glm::vec3 Position(const glm::mat4& m) { return glm::vec3(m[3]); }
 
-// The rotation of a matrix's columns with their scale removed.
-glm::quat RigidRotation(const glm::mat4& m) {
-  const glm::mat3 r(m);
-  return glm::normalize(glm::quat_cast(
-      glm::mat3(glm::normalize(r[0]), glm::normalize(r[1]), glm::normalize(r[2]))));
-}
-
 // A small rotation about the character's axes (x about its left, y up, z forward), in a
 // bone's local axes.
 glm::quat SmallRotationIn(const glm::mat3& axes, float x, float y, float z) {

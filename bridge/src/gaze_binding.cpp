@@ -8,6 +8,8 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "pose_math.h"
+
 namespace enliven::bridge {
 namespace {
 
@@ -35,21 +37,6 @@ constexpr float kHeadScaleRange[2] = {0.5f, 2.0f};
 // Half the adult interpupillary distance (63 mm mean, Dodgson 2004), for eyes placed at a
 // file's single look-at point.
 constexpr float kHalfIpd = 0.0315f;
-
-// The rotation of a matrix's columns with their scale removed. A zero scale on one axis
-// (glTF files hide nodes so) leaves that column without a direction: it is taken from the
-// other two (x = y cross z, cyclically), else normalising it gave NaN frames (found by
-// fuzz_gltf). With two or three zero columns there is no rotation left: identity.
-glm::quat RigidRotation(const glm::mat4& m) {
-  glm::mat3 r(m);
-  int zero = -1, zeros = 0;
-  for (int k = 0; k < 3; ++k)
-    if (!(glm::length(r[k]) > 0.0f)) zero = k, ++zeros;
-  if (zeros > 1) return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
-  if (zeros == 1) r[zero] = glm::cross(r[(zero + 1) % 3], r[(zero + 2) % 3]);
-  return glm::normalize(glm::quat_cast(
-      glm::mat3(glm::normalize(r[0]), glm::normalize(r[1]), glm::normalize(r[2]))));
-}
 
 int16_t SlotOf(const std::vector<int32_t>& driven, int32_t bone) {
   for (size_t k = 0; k < driven.size(); ++k)

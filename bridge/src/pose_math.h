@@ -5,7 +5,10 @@
 // Small rotation helpers shared by the per-frame pose passes (body and gaze): no libm
 // calls, exact to float rounding in the ranges the passes use.
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
 
 #include "enliven/animation/fast_trig.h"
 #include "enliven/animation/look_at.h"
@@ -46,6 +49,21 @@ inline glm::vec3 YawPitchDirection(float yaw, float pitch, const glm::vec3& forw
   const float s_yaw = 2.0f * sy * cy, c_yaw = cy * cy - sy * sy;
   const float s_pitch = 2.0f * sp * cp, c_pitch = cp * cp - sp * sp;
   return c_pitch * (s_yaw * side + c_yaw * forward) + s_pitch * up;
+}
+
+/// The rotation of a matrix's columns with their scale removed. A zero scale on one axis
+/// (glTF files hide nodes so) leaves that column without a direction: it is taken from the
+/// other two (x = y cross z, cyclically), else normalising it gave NaN frames (found by
+/// fuzz_gltf). With two or three zero columns there is no rotation left: identity.
+inline glm::quat RigidRotation(const glm::mat4& m) {
+  glm::mat3 r(m);
+  int zero = -1, zeros = 0;
+  for (int k = 0; k < 3; ++k)
+    if (!(glm::length(r[k]) > 0.0f)) zero = k, ++zeros;
+  if (zeros > 1) return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+  if (zeros == 1) r[zero] = glm::cross(r[(zero + 1) % 3], r[(zero + 2) % 3]);
+  return glm::normalize(glm::quat_cast(
+      glm::mat3(glm::normalize(r[0]), glm::normalize(r[1]), glm::normalize(r[2]))));
 }
 
 /// q's rotation expressed in a frame whose rest rotation is `frame`: conj(frame) q frame.
