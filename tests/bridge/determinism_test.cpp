@@ -48,13 +48,41 @@ TEST(Determinism, SameSeedSameCallsSameBits) {
   EXPECT_EQ(std::memcmp(wa.data(), wb.data(), wa.size() * sizeof(float)), 0);
 }
 
+/// Every bit of a character's pose as the game reads it: the weights, then each driven
+/// bone's translation, rotation and scale in LOCAL space.
+std::vector<float> PoseBits(const CharacterFixture& f, enl_character c) {
+  std::vector<float> all = f.Weights(c);
+  for (const enl_bone_pose& b : f.Bones(c, ENL_BONE_SPACE_LOCAL)) {
+    all.insert(all.end(), b.translation, b.translation + 3);
+    all.insert(all.end(), b.rotation, b.rotation + 4);
+    all.insert(all.end(), b.scale, b.scale + 3);
+  }
+  return all;
+}
+
+bool SameBits(const std::vector<float>& x, const std::vector<float>& y) {
+  return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) == 0;
+}
+
 TEST(Determinism, DefaultSeedsDifferButReplay) {
-  CharacterFixture a, b;
-  std::vector<enl_character> ca = {a.Create(0), a.Create(0)};
-  std::vector<enl_character> cb = {b.Create(0), b.Create(0)};
-  const auto wa = RunAll(a, ca, 1200, 1.0f / 60.0f);
-  const auto wb = RunAll(b, cb, 1200, 1.0f / 60.0f);
-  EXPECT_EQ(std::memcmp(wa.data(), wb.data(), wa.size() * sizeof(float)), 0);
+  // Two runs of the same calls, each with two characters left at seed 0.
+  std::vector<float> run[2][2];
+  for (auto& r : run) {
+    CharacterFixture f;
+    const enl_character c[2] = {f.Create(0), f.Create(0)};
+    for (int i = 0; i < 1200; ++i) {
+      ASSERT_EQ(enl_context_update(f.context(), 1.0f / 60.0f), ENL_OK);
+      for (int k = 0; k < 2; ++k) {
+        const auto p = PoseBits(f, c[k]);
+        r[k].insert(r[k].end(), p.begin(), p.end());
+      }
+    }
+  }
+  // The two characters of one run differ: seed 0 is not one shared seed...
+  EXPECT_FALSE(SameBits(run[0][0], run[0][1]));
+  // ...yet the replay reproduces both of them bit for bit.
+  EXPECT_TRUE(SameBits(run[0][0], run[1][0]));
+  EXPECT_TRUE(SameBits(run[0][1], run[1][1]));
 }
 
 TEST(Determinism, DifferentSeedsBlinkAtDifferentTimes) {
@@ -137,17 +165,40 @@ TEST(Determinism, RangesOnTwoThreadsMatchOnePass) {
 }
 
 TEST(Determinism, BatchAndSingleUpdatesMatch) {
-  CharacterFixture a, b;
-  std::vector<enl_character> ca, cb;
-  for (uint64_t s = 1; s <= 10; ++s) {
-    ca.push_back(a.Create(s));
-    cb.push_back(b.Create(s));
+  // Three contexts with the same characters and calls, updated three ways: one
+  // enl_context_update, one enl_character_update per character, and
+  // enl_context_update_range over uneven ranges. Weights and every component of every
+  // LOCAL bone pose must agree bit for bit.
+  constexpr uint32_t kCount = 10;
+  CharacterFixture whole, single, ranges;
+  std::vector<enl_character> cw, cs, cr;
+  for (uint64_t s = 1; s <= kCount; ++s) {
+    cw.push_back(whole.Create(s));
+    cs.push_back(single.Create(s));
+    cr.push_back(ranges.Create(s));
   }
+  AddExpressions(whole, cw);
+  AddExpressions(single, cs);
+  AddExpressions(ranges, cr);
+  for (CharacterFixture* f : {&whole, &single, &ranges}) {
+    const std::vector<enl_character>& cc = f == &whole ? cw : f == &single ? cs : cr;
+    ASSERT_EQ(enl_character_set_emotion(f->context(), cc[2], ENL_EMOTION_JOY, 1.0f), ENL_OK);
+    const float p[3] = {1.0f, 1.6f, 2.0f};
+    ASSERT_EQ(enl_character_set_attention_target(f->context(), cc[5], p), ENL_OK);
+  }
+  const float dt = 1.0f / 45.0f;
   for (int frame = 0; frame < 900; ++frame) {
-    ASSERT_EQ(enl_update_characters(a.context(), ca.data(), 10, 1.0f / 45.0f), ENL_OK);
-    for (enl_character c : cb) ASSERT_EQ(enl_character_update(b.context(), c, 1.0f / 45.0f), ENL_OK);
+    ASSERT_EQ(enl_context_update(whole.context(), dt), ENL_OK);
+    for (enl_character c : cs) ASSERT_EQ(enl_character_update(single.context(), c, dt), ENL_OK);
+    ASSERT_EQ(enl_context_update_range(ranges.context(), 0, 3, dt), ENL_OK);
+    ASSERT_EQ(enl_context_update_range(ranges.context(), 3, 1, dt), ENL_OK);
+    ASSERT_EQ(enl_context_update_range(ranges.context(), 4, kCount - 4, dt), ENL_OK);
   }
-  for (size_t i = 0; i < ca.size(); ++i) EXPECT_EQ(a.Weights(ca[i]), b.Weights(cb[i]));
+  for (size_t i = 0; i < kCount; ++i) {
+    const auto w = PoseBits(whole, cw[i]);
+    EXPECT_TRUE(SameBits(w, PoseBits(single, cs[i]))) << "character " << i << ": single";
+    EXPECT_TRUE(SameBits(w, PoseBits(ranges, cr[i]))) << "character " << i << ": ranges";
+  }
 }
 
 }  // namespace
