@@ -23,3 +23,8 @@ foreach(_example c_driver readme_example)
   add_test(NAME c_api.${_example} COMMAND ${_example})
 endforeach()
 target_sources(c_driver PRIVATE $<TARGET_OBJECTS:enliven_header_cpp>)
+
+# README.md prints readme_example.c: the copy must stay identical to the file.
+add_test(NAME c_api.readme_matches_example
+         COMMAND ${CMAKE_COMMAND} -DEXAMPLE=${CMAKE_CURRENT_SOURCE_DIR}/readme_example.c
+                 -DREADME=${PROJECT_SOURCE_DIR}/README.md -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_matches.cmake)
