@@ -57,39 +57,6 @@ TEST(CApi, FailingAllocatorReportsOutOfMemory) {
   EXPECT_FAILS(enl_context_create(&desc, &ctx), ENL_ERROR_OUT_OF_MEMORY);
 }
 
-struct Counting {
-  int64_t live = 0, total = 0;
-};
-
-TEST(CApi, AllocatorHooksSeeEveryAllocationAndNoneInUpdate) {
-  Counting counts;
-  enl_context_desc desc{};
-  desc.allocator.alloc = [](size_t n, void* u) {
-    auto* c = static_cast<Counting*>(u);
-    ++c->live;
-    ++c->total;
-    return std::malloc(n);
-  };
-  desc.allocator.free = [](void* p, void* u) {
-    --static_cast<Counting*>(u)->live;
-    std::free(p);
-  };
-  desc.allocator.user_data = &counts;
-  enl_context* ctx = nullptr;
-  ASSERT_EQ(enl_context_create(&desc, &ctx), ENL_OK);
-  enl_rig rig{};
-  ASSERT_EQ(enl_rig_create_builtin(ctx, &rig), ENL_OK);
-  enl_character_desc cd{};
-  cd.rig = rig;
-  enl_character c{};
-  ASSERT_EQ(enl_character_create(ctx, &cd, &c), ENL_OK);
-  const int64_t before = counts.total;
-  for (int i = 0; i < 1000; ++i) ASSERT_EQ(enl_context_update(ctx, 0.016f), ENL_OK);
-  EXPECT_EQ(counts.total, before);  // updates never allocate
-  enl_context_destroy(ctx);
-  EXPECT_EQ(counts.live, 0);  // everything given back
-}
-
 class CApiCharacter : public ::testing::Test {
  protected:
   CharacterFixture f;

@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "enliven/enliven.h"
 #include "support/allocation_counter.h"
@@ -114,6 +115,103 @@ class Harness {
   enl_rig rig_{};
   enl_character npc_{};
 };
+
+struct Counting {
+  int64_t live = 0, total = 0;
+};
+
+// Named for the promise as the header states it: the hooks get back everything they gave,
+// and no update or query allocates, counted on the real heap (operator new, which the
+// library's containers and the standard library use) as well as in the hooks, so that a
+// plain `new` in an update cannot go unseen.
+TEST(CApi, AllocatorHooksSeeEveryAllocationAndNoneInUpdate) {
+  Counting counts;
+  enl_context_desc desc{};
+  desc.allocator.alloc = [](size_t n, void* u) {
+    auto* c = static_cast<Counting*>(u);
+    ++c->live;
+    ++c->total;
+    return std::malloc(n);
+  };
+  desc.allocator.free = [](void* p, void* u) {
+    --static_cast<Counting*>(u)->live;
+    std::free(p);
+  };
+  desc.allocator.user_data = &counts;
+  enl_context* ctx = nullptr;
+  ASSERT_EQ(enl_context_create(&desc, &ctx), ENL_OK);
+  enl_rig rig{};
+  ASSERT_EQ(enl_rig_create_builtin(ctx, &rig), ENL_OK);
+  std::vector<enl_character> chars(4);
+  for (size_t k = 0; k < chars.size(); ++k) {
+    enl_character_desc cd{};
+    cd.rig = rig;
+    cd.seed = k + 1;
+    ASSERT_EQ(enl_character_create(ctx, &cd, &chars[k]), ENL_OK);
+  }
+  // Give the update every stage: expressions, a target, a mood.
+  enl_expression_desc e{};
+  e.output = "jawOpen";
+  e.expression = "0.2 * breath.lung + 0.1 * sin(time)";
+  enl_expressions set{};
+  ASSERT_EQ(enl_expressions_create(ctx, &e, 1, &set, nullptr), ENL_OK) << enl_last_error();
+  ASSERT_EQ(enl_character_set_expressions(ctx, chars[0], set), ENL_OK);
+  const float target[3] = {1.0f, 1.6f, 2.0f};
+  ASSERT_EQ(enl_character_set_attention_target(ctx, chars[1], target), ENL_OK);
+  ASSERT_EQ(enl_character_set_emotion(ctx, chars[2], ENL_EMOTION_ANGER, 1.0f), ENL_OK);
+  uint32_t morphs = 0, bones = 0;
+  ASSERT_EQ(enl_rig_get_counts(ctx, rig, &morphs, &bones), ENL_OK);
+  std::vector<float> w(morphs);
+  std::vector<enl_bone_pose> poses(bones);
+  enl_rig_info info{};
+  enl_binding_entry entry{};
+  enl_affect affect{}, targets{};
+  enl_affect_desc affect_desc{};
+  enl_breathing_state breath{};
+  enl_gaze_state gaze{};
+  enl_eyelid_state lids{};
+  enl_gaze_desc gaze_desc{};
+  const char* text = nullptr;
+  double t = 0;
+  uint32_t n = 0;
+
+  const int64_t hooks_before = counts.total;
+  CountAllocations heap;
+  for (int i = 0; i < 300; ++i) {
+    ASSERT_EQ(enl_context_update(ctx, 0.016f), ENL_OK);
+    ASSERT_EQ(enl_character_update(ctx, chars[3], 0.016f), ENL_OK);
+    ASSERT_EQ(enl_update_characters(ctx, chars.data(), 2, 0.016f), ENL_OK);
+    ASSERT_EQ(enl_context_update_range(ctx, 1, 3, 0.016f), ENL_OK);
+    for (enl_character c : chars) {
+      ASSERT_EQ(enl_character_get_morph_count(ctx, c, &n), ENL_OK);
+      ASSERT_EQ(enl_character_get_morph_name(ctx, c, 0, &text), ENL_OK);
+      ASSERT_EQ(enl_character_get_morph_weights(ctx, c, w.data(), morphs), ENL_OK);
+      ASSERT_EQ(enl_character_get_bone_count(ctx, c, &n), ENL_OK);
+      ASSERT_EQ(enl_character_get_bone_name(ctx, c, 0, &text), ENL_OK);
+      ASSERT_EQ(enl_character_get_bone_poses(ctx, c, ENL_BONE_SPACE_LOCAL, poses.data(), bones),
+                ENL_OK);
+      ASSERT_EQ(enl_character_get_bone_poses(ctx, c, ENL_BONE_SPACE_OFFSET, poses.data(), bones),
+                ENL_OK);
+      ASSERT_EQ(enl_character_get_time(ctx, c, &t), ENL_OK);
+      ASSERT_EQ(enl_character_get_affect(ctx, c, &affect, &targets), ENL_OK);
+      ASSERT_EQ(enl_character_get_breathing(ctx, c, &breath), ENL_OK);
+      ASSERT_EQ(enl_character_get_gaze(ctx, c, &gaze), ENL_OK);
+      ASSERT_EQ(enl_character_get_eyelids(ctx, c, &lids), ENL_OK);
+    }
+    ASSERT_EQ(enl_context_get_character_count(ctx, &n), ENL_OK);
+    ASSERT_EQ(enl_context_get_affect_desc(ctx, &affect_desc), ENL_OK);
+    ASSERT_EQ(enl_context_get_gaze_desc(ctx, &gaze_desc), ENL_OK);
+    ASSERT_EQ(enl_rig_get_counts(ctx, rig, &morphs, &bones), ENL_OK);
+    ASSERT_EQ(enl_rig_get_info(ctx, rig, &info), ENL_OK);
+    ASSERT_EQ(enl_rig_get_binding_entry(ctx, rig, 0, &entry), ENL_OK);
+    ASSERT_EQ(enl_rig_get_binding_report(ctx, rig, &text), ENL_OK);
+  }
+  EXPECT_EQ(heap.count(), 0u) << "operator new ran during updates or queries";
+  EXPECT_EQ(counts.total, hooks_before) << "the hooks were called during updates or queries";
+  ASSERT_EQ(enl_expressions_destroy(ctx, set), ENL_OK);
+  enl_context_destroy(ctx);
+  EXPECT_EQ(counts.live, 0);  // everything given back
+}
 
 TEST(CApiFailure, ContextAndBuiltInRigCreationSurviveEveryAllocationFailure) {
   for (Inject inject : {Inject::kHooks, Inject::kGlobalHeap}) {
