@@ -59,7 +59,8 @@ const char* enl_result_string(int32_t result) {
 }
 
 enl_result enl_context_create(const enl_context_desc* desc, enl_context** out_context) {
-  return enliven::bridge::Guarded("enl_context_create", [&]() -> enl_result {
+  // No context yet: a failure goes to the desc's logger, if it has one.
+  const enl_result result = enliven::bridge::Guarded("enl_context_create", [&]() -> enl_result {
     constexpr const char* fn = "enl_context_create";
     ENL_TRY(CheckPointer(out_context, "out_context", fn));
     enl_context_desc d{};
@@ -85,6 +86,9 @@ enl_result enl_context_create(const enl_context_desc* desc, enl_context** out_co
     }
     return ENL_OK;
   });
+  if (result != ENL_OK && desc && desc->logger.log)
+    desc->logger.log(ENL_LOG_ERROR, enl_last_error(), desc->logger.user_data);
+  return result;
 }
 
 void enl_context_destroy(enl_context* context) {
@@ -95,7 +99,7 @@ void enl_context_destroy(enl_context* context) {
 }
 
 enl_result enl_context_get_character_count(const enl_context* context, uint32_t* out_count) {
-  return enliven::bridge::Guarded("enl_context_get_character_count", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_context_get_character_count", [&]() -> enl_result {
     constexpr const char* fn = "enl_context_get_character_count";
     ENL_TRY(CheckContext(context, fn));
     ENL_TRY(CheckPointer(out_count, "out_count", fn));

@@ -25,7 +25,7 @@ extern "C" {
 
 enl_result enl_character_set_breathing(enl_context* context, enl_character character,
                                        float breaths_per_minute, float depth) {
-  return enliven::bridge::Guarded("enl_character_set_breathing", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_breathing", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_breathing";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -40,7 +40,7 @@ enl_result enl_character_set_breathing(enl_context* context, enl_character chara
 
 enl_result enl_character_get_breathing(const enl_context* context, enl_character character,
                                        enl_breathing_state* out_state) {
-  return enliven::bridge::Guarded("enl_character_get_breathing", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_get_breathing", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_get_breathing";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -57,7 +57,7 @@ enl_result enl_character_get_breathing(const enl_context* context, enl_character
 
 enl_result enl_character_set_grip(enl_context* context, enl_character character, int32_t hand,
                                   float tension) {
-  return enliven::bridge::Guarded("enl_character_set_grip", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_grip", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_grip";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -70,7 +70,7 @@ enl_result enl_character_set_grip(enl_context* context, enl_character character,
 
 enl_result enl_character_set_grip_hold(enl_context* context, enl_character character,
                                        int32_t hand, int32_t holding, float hold_tension) {
-  return enliven::bridge::Guarded("enl_character_set_grip_hold", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_grip_hold", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_grip_hold";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -87,7 +87,7 @@ enl_result enl_character_set_grip_hold(enl_context* context, enl_character chara
 
 enl_result enl_character_set_idle_noise(enl_context* context, enl_character character,
                                         float amplitude, float frequency_scale) {
-  return enliven::bridge::Guarded("enl_character_set_idle_noise", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_idle_noise", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_idle_noise";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -103,7 +103,7 @@ enl_result enl_character_set_idle_noise(enl_context* context, enl_character char
 enl_result enl_character_set_input_bones(enl_context* context, enl_character character,
                                          int32_t space, const enl_bone_pose* poses,
                                          uint32_t count) {
-  return enliven::bridge::Guarded("enl_character_set_input_bones", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_input_bones", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_input_bones";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -150,7 +150,7 @@ enl_result enl_character_set_input_bones(enl_context* context, enl_character cha
 }
 
 enl_result enl_character_clear_input_bones(enl_context* context, enl_character character) {
-  return enliven::bridge::Guarded("enl_character_clear_input_bones", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_clear_input_bones", [&]() -> enl_result {
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, "enl_character_clear_input_bones", &i));
     auto& pose = context->characters.mutable_pose(i);

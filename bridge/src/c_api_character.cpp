@@ -44,7 +44,7 @@ extern "C" {
 
 enl_result enl_character_create(enl_context* context, const enl_character_desc* desc,
                                 enl_character* out_character) {
-  return enliven::bridge::Guarded("enl_character_create", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_create", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_create";
     ENL_TRY(CheckContext(context, fn));
     ENL_TRY(CheckPointer(desc, "desc", fn));
@@ -71,7 +71,7 @@ enl_result enl_character_create(enl_context* context, const enl_character_desc* 
 }
 
 enl_result enl_character_destroy(enl_context* context, enl_character character) {
-  return enliven::bridge::Guarded("enl_character_destroy", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_destroy", [&]() -> enl_result {
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, "enl_character_destroy", &i));
     context->characters.Destroy(i);
@@ -103,16 +103,18 @@ enl_result enl_update_characters(enl_context* context, const enl_character* char
       if (context->characters.Resolve(characters[k].id) == CharacterPool::kInvalid)
         return Fail(ENL_ERROR_INVALID_HANDLE, "%s: characters[%u] (0x%08x) is not alive", fn, k,
                     characters[k].id);
-    for (uint32_t k = 0; k < count; ++k)
-      if (!context->characters.Update(context->characters.Resolve(characters[k].id), 1, dt))
-        return Fail(ENL_ERROR_CAPACITY, "%s: too many updates of this context run at once", fn);
+    // One update slot for the whole list, taken before any character changes: a full
+    // context fails the call with nothing updated, as the header promises.
+    CharacterPool& pool = context->characters;
+    if (!pool.UpdateEach(count, [&](uint32_t k) { return pool.Resolve(characters[k].id); }, dt))
+      return Fail(ENL_ERROR_CAPACITY, "%s: too many updates of this context run at once", fn);
     return ENL_OK;
   });
 }
 
 enl_result enl_character_get_morph_count(const enl_context* context, enl_character character,
                                          uint32_t* out_count) {
-  return enliven::bridge::Guarded("enl_character_get_morph_count", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_get_morph_count", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_get_morph_count";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -124,7 +126,7 @@ enl_result enl_character_get_morph_count(const enl_context* context, enl_charact
 
 enl_result enl_character_get_morph_name(const enl_context* context, enl_character character,
                                         uint32_t index, const char** out_name) {
-  return enliven::bridge::Guarded("enl_character_get_morph_name", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_get_morph_name", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_get_morph_name";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -140,7 +142,7 @@ enl_result enl_character_get_morph_name(const enl_context* context, enl_characte
 
 enl_result enl_character_get_morph_weights(const enl_context* context, enl_character character,
                                            float* out_weights, uint32_t capacity) {
-  return enliven::bridge::Guarded("enl_character_get_morph_weights", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_get_morph_weights", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_get_morph_weights";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -158,7 +160,7 @@ enl_result enl_character_get_morph_weights(const enl_context* context, enl_chara
 
 enl_result enl_character_get_bone_count(const enl_context* context, enl_character character,
                                         uint32_t* out_count) {
-  return enliven::bridge::Guarded("enl_character_get_bone_count", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_get_bone_count", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_get_bone_count";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -170,7 +172,7 @@ enl_result enl_character_get_bone_count(const enl_context* context, enl_characte
 
 enl_result enl_character_get_bone_name(const enl_context* context, enl_character character,
                                        uint32_t index, const char** out_name) {
-  return enliven::bridge::Guarded("enl_character_get_bone_name", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_get_bone_name", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_get_bone_name";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -187,7 +189,7 @@ enl_result enl_character_get_bone_name(const enl_context* context, enl_character
 enl_result enl_character_get_bone_poses(const enl_context* context, enl_character character,
                                         int32_t space, enl_bone_pose* out_poses,
                                         uint32_t capacity) {
-  return enliven::bridge::Guarded("enl_character_get_bone_poses", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_get_bone_poses", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_get_bone_poses";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -218,7 +220,7 @@ enl_result enl_character_get_bone_poses(const enl_context* context, enl_characte
 
 enl_result enl_character_get_time(const enl_context* context, enl_character character,
                                   double* out_seconds) {
-  return enliven::bridge::Guarded("enl_character_get_time", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_get_time", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_get_time";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -229,7 +231,7 @@ enl_result enl_character_get_time(const enl_context* context, enl_character char
 }
 
 enl_result enl_character_request_blink(enl_context* context, enl_character character) {
-  return enliven::bridge::Guarded("enl_character_request_blink", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_request_blink", [&]() -> enl_result {
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, "enl_character_request_blink", &i));
     enliven::animation::RequestBlink(context->characters.blink(i));
@@ -239,7 +241,7 @@ enl_result enl_character_request_blink(enl_context* context, enl_character chara
 
 enl_result enl_character_request_wink(enl_context* context, enl_character character, int32_t eye,
                                       float hold_seconds) {
-  return enliven::bridge::Guarded("enl_character_request_wink", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_request_wink", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_request_wink";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -257,7 +259,7 @@ enl_result enl_character_request_wink(enl_context* context, enl_character charac
 
 enl_result enl_character_set_blink_rate(enl_context* context, enl_character character,
                                         float blinks_per_minute) {
-  return enliven::bridge::Guarded("enl_character_set_blink_rate", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_blink_rate", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_blink_rate";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -269,7 +271,7 @@ enl_result enl_character_set_blink_rate(enl_context* context, enl_character char
 
 enl_result enl_character_set_conversation_mode(enl_context* context, enl_character character,
                                                int32_t mode) {
-  return enliven::bridge::Guarded("enl_character_set_conversation_mode", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_conversation_mode", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_conversation_mode";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));

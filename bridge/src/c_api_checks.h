@@ -80,4 +80,14 @@ enl_result Guarded(const char* fn, Body&& body) noexcept {
   }
 }
 
+/// Guarded() for a call on a context: a failure also goes to the context's logger, as
+/// ENL_LOG_ERROR with enl_last_error()'s message, from the calling thread. The updates
+/// use the plain Guarded(): the header promises the logger is never called from them.
+template <typename Body>
+enl_result Guarded(const enl_context* context, const char* fn, Body&& body) noexcept {
+  const enl_result r = Guarded(fn, static_cast<Body&&>(body));
+  if (r != ENL_OK && context) context->Log(ENL_LOG_ERROR, enl_last_error());
+  return r;
+}
+
 }  // namespace enliven::bridge

@@ -43,7 +43,7 @@ extern "C" {
 enl_result enl_expressions_create(enl_context* context, const enl_expression_desc* expressions,
                                   uint32_t count, enl_expressions* out_expressions,
                                   enl_expression_error* out_error) {
-  return enliven::bridge::Guarded("enl_expressions_create", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_expressions_create", [&]() -> enl_result {
     constexpr const char* fn = "enl_expressions_create";
     ENL_TRY(CheckContext(context, fn));
     ENL_TRY(CheckPointer(out_expressions, "out_expressions", fn));
@@ -72,7 +72,7 @@ enl_result enl_expressions_create(enl_context* context, const enl_expression_des
 enl_result enl_expressions_create_from_json(enl_context* context, const char* json,
                                             enl_expressions* out_expressions,
                                             enl_expression_error* out_error) {
-  return enliven::bridge::Guarded("enl_expressions_create_from_json", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_expressions_create_from_json", [&]() -> enl_result {
     constexpr const char* fn = "enl_expressions_create_from_json";
     ENL_TRY(CheckContext(context, fn));
     ENL_TRY(CheckPointer(json, "json", fn));
@@ -90,7 +90,7 @@ enl_result enl_expressions_create_from_json(enl_context* context, const char* js
 enl_result enl_expressions_create_from_file(enl_context* context, const char* path,
                                             enl_expressions* out_expressions,
                                             enl_expression_error* out_error) {
-  return enliven::bridge::Guarded("enl_expressions_create_from_file", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_expressions_create_from_file", [&]() -> enl_result {
     constexpr const char* fn = "enl_expressions_create_from_file";
     ENL_TRY(CheckContext(context, fn));
     ENL_TRY(CheckPointer(path, "path", fn));
@@ -117,7 +117,7 @@ enl_result enl_expressions_create_from_file(enl_context* context, const char* pa
 }
 
 enl_result enl_expressions_destroy(enl_context* context, enl_expressions expressions) {
-  return enliven::bridge::Guarded("enl_expressions_destroy", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_expressions_destroy", [&]() -> enl_result {
     constexpr const char* fn = "enl_expressions_destroy";
     ENL_TRY(CheckContext(context, fn));
     if (!context->characters.RemoveExpressionSet(expressions.id))
@@ -129,7 +129,7 @@ enl_result enl_expressions_destroy(enl_context* context, enl_expressions express
 
 enl_result enl_character_set_expressions(enl_context* context, enl_character character,
                                          enl_expressions expressions) {
-  return enliven::bridge::Guarded("enl_character_set_expressions", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_expressions", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_expressions";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));

@@ -89,7 +89,7 @@ extern "C" {
 
 enl_result enl_character_set_world_transform(enl_context* context, enl_character character,
                                              int32_t space, const float matrix[16]) {
-  return enliven::bridge::Guarded("enl_character_set_world_transform", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_world_transform", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_world_transform";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -118,7 +118,7 @@ enl_result enl_character_set_world_transform(enl_context* context, enl_character
 
 enl_result enl_character_set_attention_target(enl_context* context, enl_character character,
                                               const float position[3]) {
-  return enliven::bridge::Guarded("enl_character_set_attention_target", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_attention_target", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_attention_target";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -133,7 +133,7 @@ enl_result enl_character_set_attention_target(enl_context* context, enl_characte
 }
 
 enl_result enl_character_clear_attention_target(enl_context* context, enl_character character) {
-  return enliven::bridge::Guarded("enl_character_clear_attention_target", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_clear_attention_target", [&]() -> enl_result {
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, "enl_character_clear_attention_target", &i));
     context->characters.gaze().input(i).has_target = 0;
@@ -143,7 +143,7 @@ enl_result enl_character_clear_attention_target(enl_context* context, enl_charac
 
 enl_result enl_character_set_facing(enl_context* context, enl_character character,
                                     const float forward[3], const float up[3]) {
-  return enliven::bridge::Guarded("enl_character_set_facing", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_facing", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_facing";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -174,7 +174,7 @@ enl_result enl_character_set_facing(enl_context* context, enl_character characte
 
 enl_result enl_character_set_eye_output(enl_context* context, enl_character character,
                                         int32_t output) {
-  return enliven::bridge::Guarded("enl_character_set_eye_output", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_eye_output", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_eye_output";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -189,7 +189,7 @@ enl_result enl_character_set_eye_output(enl_context* context, enl_character char
 
 enl_result enl_character_set_gaze_wander(enl_context* context, enl_character character,
                                          float saccades_per_minute, float amplitude_scale) {
-  return enliven::bridge::Guarded("enl_character_set_gaze_wander", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_gaze_wander", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_gaze_wander";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -205,7 +205,7 @@ enl_result enl_character_set_gaze_wander(enl_context* context, enl_character cha
 
 enl_result enl_character_get_gaze(const enl_context* context, enl_character character,
                                   enl_gaze_state* out_state) {
-  return enliven::bridge::Guarded("enl_character_get_gaze", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_get_gaze", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_get_gaze";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -246,7 +246,7 @@ enl_result enl_character_get_gaze(const enl_context* context, enl_character char
 
 enl_result enl_character_get_eyelids(const enl_context* context, enl_character character,
                                      enl_eyelid_state* out_state) {
-  return enliven::bridge::Guarded("enl_character_get_eyelids", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_get_eyelids", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_get_eyelids";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -261,7 +261,7 @@ enl_result enl_character_get_eyelids(const enl_context* context, enl_character c
 }
 
 enl_result enl_context_set_gaze_desc(enl_context* context, const enl_gaze_desc* desc) {
-  return enliven::bridge::Guarded("enl_context_set_gaze_desc", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_context_set_gaze_desc", [&]() -> enl_result {
     constexpr const char* fn = "enl_context_set_gaze_desc";
     ENL_TRY(CheckContext(context, fn));
     ENL_TRY(CheckPointer(desc, "desc", fn));
@@ -295,7 +295,7 @@ enl_result enl_context_set_gaze_desc(enl_context* context, const enl_gaze_desc* 
 }
 
 enl_result enl_context_get_gaze_desc(const enl_context* context, enl_gaze_desc* out_desc) {
-  return enliven::bridge::Guarded("enl_context_get_gaze_desc", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_context_get_gaze_desc", [&]() -> enl_result {
     constexpr const char* fn = "enl_context_get_gaze_desc";
     ENL_TRY(CheckContext(context, fn));
     ENL_TRY(CheckPointer(out_desc, "out_desc", fn));

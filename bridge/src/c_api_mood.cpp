@@ -122,7 +122,7 @@ const char* enl_emotion_name(int32_t emotion) {
 
 enl_result enl_character_set_state(enl_context* context, enl_character character,
                                    int32_t state, float value) {
-  return enliven::bridge::Guarded("enl_character_set_state", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_state", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_state";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -155,7 +155,7 @@ enl_result enl_character_set_state(enl_context* context, enl_character character
 
 enl_result enl_character_set_emotion(enl_context* context, enl_character character,
                                      int32_t emotion, float intensity) {
-  return enliven::bridge::Guarded("enl_character_set_emotion", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_emotion", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_emotion";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -170,7 +170,7 @@ enl_result enl_character_set_emotion(enl_context* context, enl_character charact
 
 enl_result enl_character_set_emotion_by_name(enl_context* context, enl_character character,
                                              const char* name, float intensity) {
-  return enliven::bridge::Guarded("enl_character_set_emotion_by_name", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_emotion_by_name", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_emotion_by_name";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -186,7 +186,7 @@ enl_result enl_character_set_emotion_by_name(enl_context* context, enl_character
 
 enl_result enl_character_get_affect(const enl_context* context, enl_character character,
                                     enl_affect* out_current, enl_affect* out_targets) {
-  return enliven::bridge::Guarded("enl_character_get_affect", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_get_affect", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_get_affect";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -214,7 +214,7 @@ enl_result enl_character_get_affect(const enl_context* context, enl_character ch
 }
 
 enl_result enl_context_set_affect_desc(enl_context* context, const enl_affect_desc* desc) {
-  return enliven::bridge::Guarded("enl_context_set_affect_desc", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_context_set_affect_desc", [&]() -> enl_result {
     constexpr const char* fn = "enl_context_set_affect_desc";
     ENL_TRY(CheckContext(context, fn));
     ENL_TRY(CheckPointer(desc, "desc", fn));
@@ -244,7 +244,7 @@ enl_result enl_context_set_affect_desc(enl_context* context, const enl_affect_de
 }
 
 enl_result enl_context_get_affect_desc(const enl_context* context, enl_affect_desc* out_desc) {
-  return enliven::bridge::Guarded("enl_context_get_affect_desc", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_context_get_affect_desc", [&]() -> enl_result {
     constexpr const char* fn = "enl_context_get_affect_desc";
     ENL_TRY(CheckContext(context, fn));
     ENL_TRY(CheckPointer(out_desc, "out_desc", fn));
@@ -260,7 +260,7 @@ const char* enl_builtin_profile_json(void) { return mood::DefaultProfileJson().d
 enl_result enl_profile_create_from_json(enl_context* context, const char* json,
                                         const char* name_for_errors, enl_profile* out_profile,
                                         enl_profile_error* out_error) {
-  return enliven::bridge::Guarded("enl_profile_create_from_json", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_profile_create_from_json", [&]() -> enl_result {
     return Create(context, json, nullptr, name_for_errors, out_profile, out_error,
                   "enl_profile_create_from_json");
   });
@@ -268,7 +268,7 @@ enl_result enl_profile_create_from_json(enl_context* context, const char* json,
 
 enl_result enl_profile_create_from_file(enl_context* context, const char* path,
                                         enl_profile* out_profile, enl_profile_error* out_error) {
-  return enliven::bridge::Guarded("enl_profile_create_from_file", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_profile_create_from_file", [&]() -> enl_result {
     return Create(context, nullptr, path, nullptr, out_profile, out_error,
                   "enl_profile_create_from_file");
   });
@@ -277,7 +277,7 @@ enl_result enl_profile_create_from_file(enl_context* context, const char* path,
 enl_result enl_profile_reload_from_json(enl_context* context, enl_profile profile,
                                         const char* json, const char* name_for_errors,
                                         enl_profile_error* out_error) {
-  return enliven::bridge::Guarded("enl_profile_reload_from_json", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_profile_reload_from_json", [&]() -> enl_result {
     return Reload(context, profile, json, nullptr, name_for_errors, out_error,
                   "enl_profile_reload_from_json");
   });
@@ -285,14 +285,14 @@ enl_result enl_profile_reload_from_json(enl_context* context, enl_profile profil
 
 enl_result enl_profile_reload_from_file(enl_context* context, enl_profile profile,
                                         const char* path, enl_profile_error* out_error) {
-  return enliven::bridge::Guarded("enl_profile_reload_from_file", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_profile_reload_from_file", [&]() -> enl_result {
     return Reload(context, profile, nullptr, path, nullptr, out_error,
                   "enl_profile_reload_from_file");
   });
 }
 
 enl_result enl_profile_destroy(enl_context* context, enl_profile profile) {
-  return enliven::bridge::Guarded("enl_profile_destroy", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_profile_destroy", [&]() -> enl_result {
     constexpr const char* fn = "enl_profile_destroy";
     ENL_TRY(CheckContext(context, fn));
     int32_t slot;
@@ -308,7 +308,7 @@ enl_result enl_profile_destroy(enl_context* context, enl_profile profile) {
 
 enl_result enl_character_set_profile(enl_context* context, enl_character character,
                                      enl_profile profile) {
-  return enliven::bridge::Guarded("enl_character_set_profile", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_profile", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_profile";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -321,7 +321,7 @@ enl_result enl_character_set_profile(enl_context* context, enl_character charact
 
 enl_result enl_character_set_profile_override(enl_context* context, enl_character character,
                                               const char* output, float base) {
-  return enliven::bridge::Guarded("enl_character_set_profile_override", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_set_profile_override", [&]() -> enl_result {
     constexpr const char* fn = "enl_character_set_profile_override";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
@@ -344,7 +344,7 @@ enl_result enl_character_set_profile_override(enl_context* context, enl_characte
 }
 
 enl_result enl_character_clear_profile_overrides(enl_context* context, enl_character character) {
-  return enliven::bridge::Guarded("enl_character_clear_profile_overrides", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_character_clear_profile_overrides", [&]() -> enl_result {
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, "enl_character_clear_profile_overrides", &i));
     context->characters.mood().ClearOverrides(i);

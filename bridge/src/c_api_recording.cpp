@@ -24,7 +24,7 @@ extern "C" {
 
 enl_result enl_recorder_create(enl_context* context, enl_character character,
                                enl_recorder** out_recorder) {
-  return enliven::bridge::Guarded("enl_recorder_create", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_recorder_create", [&]() -> enl_result {
     constexpr const char* fn = "enl_recorder_create";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));

@@ -132,7 +132,7 @@ using enliven::bridge::Fail;
 extern "C" {
 
 enl_result enl_rig_create_builtin(enl_context* context, enl_rig* out_rig) {
-  return enliven::bridge::Guarded("enl_rig_create_builtin", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_rig_create_builtin", [&]() -> enl_result {
     constexpr const char* fn = "enl_rig_create_builtin";
     ENL_TRY(CheckContext(context, fn));
     ENL_TRY(CheckPointer(out_rig, "out_rig", fn));
@@ -146,7 +146,7 @@ enl_result enl_rig_create_builtin(enl_context* context, enl_rig* out_rig) {
 }
 
 enl_result enl_rig_create_from_file(enl_context* context, const char* path, enl_rig* out_rig) {
-  return enliven::bridge::Guarded("enl_rig_create_from_file", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_rig_create_from_file", [&]() -> enl_result {
     enl_rig_desc desc{};
     desc.path = path;
     return enliven::bridge::CreateRig(context, &desc, out_rig, nullptr, "enl_rig_create_from_file");
@@ -155,13 +155,13 @@ enl_result enl_rig_create_from_file(enl_context* context, const char* path, enl_
 
 enl_result enl_rig_create(enl_context* context, const enl_rig_desc* desc, enl_rig* out_rig,
                           enl_mapping_error* out_error) {
-  return enliven::bridge::Guarded("enl_rig_create", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_rig_create", [&]() -> enl_result {
     return enliven::bridge::CreateRig(context, desc, out_rig, out_error, "enl_rig_create");
   });
 }
 
 enl_result enl_rig_destroy(enl_context* context, enl_rig rig) {
-  return enliven::bridge::Guarded("enl_rig_destroy", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_rig_destroy", [&]() -> enl_result {
     constexpr const char* fn = "enl_rig_destroy";
     ENL_TRY(CheckContext(context, fn));
     if (!context->FindRig(rig))
@@ -173,7 +173,7 @@ enl_result enl_rig_destroy(enl_context* context, enl_rig rig) {
 
 enl_result enl_rig_get_counts(const enl_context* context, enl_rig rig, uint32_t* out_morph_count,
                               uint32_t* out_bone_count) {
-  return enliven::bridge::Guarded("enl_rig_get_counts", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_rig_get_counts", [&]() -> enl_result {
     constexpr const char* fn = "enl_rig_get_counts";
     ENL_TRY(CheckContext(context, fn));
     ENL_TRY(CheckPointer(out_morph_count, "out_morph_count", fn));
@@ -188,7 +188,7 @@ enl_result enl_rig_get_counts(const enl_context* context, enl_rig rig, uint32_t*
 }
 
 enl_result enl_rig_get_info(const enl_context* context, enl_rig rig, enl_rig_info* out_info) {
-  return enliven::bridge::Guarded("enl_rig_get_info", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_rig_get_info", [&]() -> enl_result {
     constexpr const char* fn = "enl_rig_get_info";
     ENL_TRY(CheckContext(context, fn));
     ENL_TRY(CheckPointer(out_info, "out_info", fn));
@@ -214,7 +214,7 @@ enl_result enl_rig_get_info(const enl_context* context, enl_rig rig, enl_rig_inf
 
 enl_result enl_rig_get_binding_entry(const enl_context* context, enl_rig rig, uint32_t index,
                                      enl_binding_entry* out_entry) {
-  return enliven::bridge::Guarded("enl_rig_get_binding_entry", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_rig_get_binding_entry", [&]() -> enl_result {
     constexpr const char* fn = "enl_rig_get_binding_entry";
     ENL_TRY(CheckContext(context, fn));
     ENL_TRY(CheckPointer(out_entry, "out_entry", fn));
@@ -237,7 +237,7 @@ enl_result enl_rig_get_binding_entry(const enl_context* context, enl_rig rig, ui
 
 enl_result enl_rig_get_binding_report(const enl_context* context, enl_rig rig,
                                       const char** out_text) {
-  return enliven::bridge::Guarded("enl_rig_get_binding_report", [&]() -> enl_result {
+  return enliven::bridge::Guarded(context, "enl_rig_get_binding_report", [&]() -> enl_result {
     constexpr const char* fn = "enl_rig_get_binding_report";
     ENL_TRY(CheckContext(context, fn));
     ENL_TRY(CheckPointer(out_text, "out_text", fn));

@@ -187,9 +187,21 @@ void CharacterPool::Destroy(uint32_t dense) {
   free_slots_.push_back(slot);
 }
 
+int CharacterPool::AcquireUpdateSlot() { return AcquireBit(busy_updates_, kMaxConcurrentUpdates); }
+
+void CharacterPool::ReleaseUpdateSlot(int slot) {
+  busy_updates_.fetch_and(~(1u << slot), std::memory_order_release);
+}
+
 bool CharacterPool::Update(uint32_t first, uint32_t count, float dt) {
-  const int update_slot = AcquireBit(busy_updates_, kMaxConcurrentUpdates);
+  const int update_slot = AcquireUpdateSlot();
   if (update_slot < 0) return false;
+  UpdateInSlot(first, count, dt, update_slot);
+  ReleaseUpdateSlot(update_slot);
+  return true;
+}
+
+void CharacterPool::UpdateInSlot(uint32_t first, uint32_t count, float dt, int update_slot) {
   const std::span<animation::BlinkDrives> blink_drives = Slice(blink_drives_, first, count);
 
   // 1. AI state -> smoothed affect -> profile outputs -> drives (the game's own drive
@@ -238,8 +250,6 @@ bool CharacterPool::Update(uint32_t first, uint32_t count, float dt) {
   //    targets: VRM presets, mapped emotions).
   for (uint32_t i = first; i < first + count; ++i)
     if (!pose_[i].rig->retarget.empty()) RunRetarget(i);
-  busy_updates_.fetch_and(~(1u << update_slot), std::memory_order_release);
-  return true;
 }
 
 void CharacterPool::ApplyProfileDrives(uint32_t first, uint32_t count) {

@@ -109,6 +109,17 @@ class CharacterPool {
   /// One frame for dense indices [first, first + count). Never allocates or locks.
   /// Returns false when kMaxConcurrentUpdates updates are already running.
   bool Update(uint32_t first, uint32_t count, float dt);
+  /// One frame for each dense index dense_of(k), k in [0, count), in that order, holding
+  /// one update slot for the whole list: it runs for all of them, or (false, when
+  /// kMaxConcurrentUpdates updates are already running) for none.
+  template <typename DenseOf>
+  bool UpdateEach(uint32_t count, DenseOf dense_of, float dt) {
+    const int slot = AcquireUpdateSlot();
+    if (slot < 0) return false;
+    for (uint32_t k = 0; k < count; ++k) UpdateInSlot(dense_of(k), 1, dt, slot);
+    ReleaseUpdateSlot(slot);
+    return true;
+  }
 
   // Per-character access by dense index.
   mood::AiState& ai(uint32_t i) { return ai_[i]; }
@@ -144,6 +155,9 @@ class CharacterPool {
   bool SetExpressions(uint32_t dense, uint32_t id);
 
  private:
+  int AcquireUpdateSlot();  // -1 when kMaxConcurrentUpdates updates are running
+  void ReleaseUpdateSlot(int slot);
+  void UpdateInSlot(uint32_t first, uint32_t count, float dt, int update_slot);
   template <typename T>
   using Vec = std::vector<T, HookAllocator<T>>;
 

@@ -5,8 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <atomic>
+#include <chrono>
 #include <limits>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "support/character_fixture.h"
 
@@ -55,6 +59,117 @@ TEST(CApi, FailingAllocatorReportsOutOfMemory) {
   desc.allocator.free = [](void*, void*) {};
   enl_context* ctx = nullptr;
   EXPECT_FAILS(enl_context_create(&desc, &ctx), ENL_ERROR_OUT_OF_MEMORY);
+}
+
+// The header's limits are the ones the code enforces.
+TEST(CApi, ContextLimitsAreTheDocumentedOnes) {
+  enl_context* ctx = nullptr;
+  enl_context_desc desc{};
+  desc.max_characters = 1048575;  // [Limit: 1..1048575]
+  desc.max_rigs = 65535;          // [Limit: 1..65535]
+  ASSERT_EQ(enl_context_create(&desc, &ctx), ENL_OK) << enl_last_error();
+  enl_context_destroy(ctx);
+  ctx = nullptr;
+  desc.max_characters = 1048576;
+  EXPECT_FAILS(enl_context_create(&desc, &ctx), ENL_ERROR_INVALID_ARGUMENT);
+  desc.max_characters = 0;
+  desc.max_rigs = 65536;
+  EXPECT_FAILS(enl_context_create(&desc, &ctx), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(ctx, nullptr);
+}
+
+struct LogRecord {
+  int calls = 0;
+  enl_log_level level = ENL_LOG_INFO;
+  std::string message;
+};
+
+void RecordLog(enl_log_level level, const char* message, void* user_data) {
+  auto* r = static_cast<LogRecord*>(user_data);
+  ++r->calls;
+  r->level = level;
+  r->message = message;
+}
+
+TEST(CApi, ErrorsReachTheLoggerButNeverFromUpdates) {
+  LogRecord log;
+  enl_context_desc desc{};
+  desc.logger = {&RecordLog, &log};
+  // A context that cannot be made logs through its desc's logger.
+  desc.max_rigs = 70000;
+  enl_context* ctx = nullptr;
+  ASSERT_EQ(enl_context_create(&desc, &ctx), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(log.calls, 1);
+  EXPECT_EQ(log.message, enl_last_error());
+  desc.max_rigs = 0;
+  ASSERT_EQ(enl_context_create(&desc, &ctx), ENL_OK);
+  EXPECT_EQ(log.calls, 1);  // success logs nothing
+  enl_rig rig{};
+  EXPECT_EQ(enl_rig_create_from_file(ctx, "/nonexistent/x.glb", &rig), ENL_ERROR_IO);
+  EXPECT_EQ(log.calls, 2);
+  EXPECT_EQ(log.level, ENL_LOG_ERROR);
+  EXPECT_EQ(log.message, enl_last_error());
+  EXPECT_NE(log.message.find("/nonexistent/x.glb"), std::string::npos);
+  ASSERT_EQ(enl_rig_create_builtin(ctx, &rig), ENL_OK);
+  enl_character_desc cd{};
+  cd.rig = rig;
+  enl_character c{};
+  ASSERT_EQ(enl_character_create(ctx, &cd, &c), ENL_OK);
+  EXPECT_EQ(log.calls, 2);
+  // A query and a setter that fail log.
+  EXPECT_EQ(enl_character_get_morph_count(ctx, c, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(log.calls, 3);
+  EXPECT_EQ(log.message, enl_last_error());
+  EXPECT_EQ(enl_character_set_blink_rate(ctx, c, -1.0f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(log.calls, 4);
+  EXPECT_EQ(enl_character_destroy(ctx, enl_character{0}), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_EQ(log.calls, 5);
+  // Failing updates set the last error only.
+  EXPECT_EQ(enl_context_update(ctx, -1.0f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(enl_character_update(ctx, c, -1.0f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(enl_context_update_range(ctx, 0, 5, 0.1f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(enl_update_characters(ctx, &c, 1, kNan), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(log.calls, 5);
+  enl_context_destroy(ctx);
+}
+
+// enl_update_characters refused for CAPACITY (8 updates of the context already running)
+// must leave every listed character as it was, not stop half-way. Eight threads keep
+// updating their own ranges; the batch lists other characters.
+TEST(CApi, BatchUpdateRefusedForCapacityChangesNothing) {
+  constexpr uint32_t kRange = 20, kThreads = 8, kListed = 40;
+  CharacterFixture f(kThreads * kRange + kListed);
+  for (uint32_t k = 0; k < kThreads * kRange; ++k) f.Create(k + 1);
+  std::vector<enl_character> listed;
+  for (uint32_t k = 0; k < kListed; ++k) listed.push_back(f.Create(1000 + k));
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> threads;
+  for (uint32_t t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      while (!stop.load(std::memory_order_relaxed))
+        enl_context_update_range(f.context(), t * kRange, kRange, 0.01f);
+    });
+  int refused = 0, half_done = 0;
+  std::vector<double> before(kListed), after(kListed);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (refused < 50 && std::chrono::steady_clock::now() < end) {
+    for (uint32_t k = 0; k < kListed; ++k) enl_character_get_time(f.context(), listed[k], &before[k]);
+    const enl_result r = enl_update_characters(f.context(), listed.data(), kListed, 0.01f);
+    for (uint32_t k = 0; k < kListed; ++k) enl_character_get_time(f.context(), listed[k], &after[k]);
+    uint32_t changed = 0;
+    for (uint32_t k = 0; k < kListed; ++k) changed += after[k] != before[k];
+    if (r == ENL_ERROR_CAPACITY) {
+      ++refused;
+      half_done += changed != 0;
+    } else {
+      EXPECT_EQ(r, ENL_OK);
+      EXPECT_EQ(changed, kListed);
+    }
+  }
+  stop = true;
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(half_done, 0) << "of " << refused << " refused batches";
+  if (refused == 0) GTEST_SKIP() << "the threads never held all 8 update slots at once";
 }
 
 class CApiCharacter : public ::testing::Test {

@@ -88,12 +88,13 @@ ENL_API const char* enl_last_error(void);
 
 /* ---- Allocation and logging hooks ------------------------------------------------- */
 
-/** Memory hooks for the context's own memory: its character arrays, rigs and pose
- * buffers. Enliven allocates only in create/destroy/load/record calls, never in updates or
- * queries. Three offline tools use the global heap instead: recorders, the expression
- * compiler (muParser) with its evaluators, and profiles (the JSON loader and the compiled
- * tables it makes). `alloc` returns memory aligned to at least
- * 16 bytes, or NULL. */
+/** Memory hooks for the context's per-character memory: the context, its rig table, the
+ * character arrays, pose buffers and each rig's outer record. The global heap holds the
+ * rest: what a rig holds inside (skeleton, names, mesh, binding report, the glTF importer),
+ * profiles and expression sets (their compilers, compiled tables, evaluators and the
+ * context's tables of them) and recorders (docs/c_api.md lists them). Enliven allocates only
+ * in create/destroy/load/record calls, never in updates or queries. `alloc` returns memory
+ * aligned to at least 16 bytes, or NULL. */
 typedef struct enl_allocator {
   void* (*alloc)(size_t size, void* user_data);
   void (*free)(void* ptr, void* user_data);
@@ -106,7 +107,9 @@ typedef enum enl_log_level {
   ENL_LOG_INFO = 2
 } enl_log_level;
 
-/** Called from the thread that made the call, never from update. */
+/** Receives ENL_LOG_ERROR with enl_last_error()'s message for every failing call on the
+ * context (and a failing enl_context_create given it), and warnings. Called from the
+ * thread that made the call, never from an update. */
 typedef struct enl_logger {
   void (*log)(enl_log_level level, const char* message, void* user_data);
   void* user_data;
@@ -118,8 +121,8 @@ typedef struct enl_context enl_context;
 
 /** Zero means default for every field. */
 typedef struct enl_context_desc {
-  uint32_t max_characters; /**< Characters alive at once. Default 1024. [Limit: 1..1048576] */
-  uint32_t max_rigs;       /**< Rigs alive at once. Default 64. [Limit: 1..65536] */
+  uint32_t max_characters; /**< Characters alive at once. Default 1024. [Limit: 1..1048575] */
+  uint32_t max_rigs;       /**< Rigs alive at once. Default 64. [Limit: 1..65535] */
   enl_allocator allocator; /**< Both functions NULL: malloc/free. Set both or neither. */
   enl_logger logger;       /**< NULL log: errors go only to enl_last_error(). */
 } enl_context_desc;
@@ -301,9 +304,9 @@ ENL_API enl_result enl_context_update(enl_context* context, float dt);
 ENL_API enl_result enl_context_update_range(enl_context* context, uint32_t first,
                                             uint32_t count, float dt);
 
-/** Advances the listed characters by `dt`. All handles are checked first: if any is
- * invalid, none is updated.
- * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE. */
+/** Advances the listed characters by `dt`. Everything is checked first: if any handle is
+ * invalid, or 8 updates of the context already run (CAPACITY), none is updated.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE, ENL_ERROR_CAPACITY. */
 ENL_API enl_result enl_update_characters(enl_context* context,
                                          const enl_character* characters, uint32_t count,
                                          float dt);
@@ -525,7 +528,7 @@ ENL_API const char* enl_builtin_profile_json(void);
  * @param name_for_errors how errors name the text (e.g. its file name); NULL: "profile".
  * @param out_error NULL or where to write the position.
  * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_DATA, ENL_ERROR_CAPACITY
- *   (256 profiles), ENL_ERROR_OUT_OF_MEMORY. */
+ *   (255 profiles besides the built-in one), ENL_ERROR_OUT_OF_MEMORY. */
 ENL_API enl_result enl_profile_create_from_json(enl_context* context, const char* json,
                                                 const char* name_for_errors,
                                                 enl_profile* out_profile,
