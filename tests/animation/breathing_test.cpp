@@ -317,22 +317,6 @@ TEST(BreathingJob, AmplitudesAreModestAndDepthScalesThem) {
   }
 }
 
-TEST(BreathingJob, ReportsPhaseAndRateForTheApi) {
-  Sim sim(1, 21);
-  sim.drives[0].rate_per_min = 16.0f;
-  for (int f = 0; f < 600; ++f) {
-    ASSERT_TRUE(sim.Job(1.0f / 60.0f).Run());
-    const BreathingCycle c = CurrentBreathingCycle(sim.states[0]);
-    EXPECT_EQ(c.phase, sim.out[0].phase);
-    EXPECT_EQ(c.rate_per_min, sim.out[0].rate_per_min);
-    EXPECT_NEAR(sim.out[0].lung, BreathingWaveform(c.phase, sim.params.inspiratory_fraction),
-                1e-6f);
-    // The effective rate is the drive with this breath's jitter (clamped to 0.5-2x).
-    EXPECT_GT(c.rate_per_min, 16.0f * 0.5f);
-    EXPECT_LT(c.rate_per_min, 16.0f * 2.0f);
-  }
-}
-
 TEST(BreathingJob, SameSeedSameBitsAndSeedsDiffer) {
   Sim a(3, 100), b(3, 100);
   float max_diff = 0.0f;

@@ -20,15 +20,6 @@ namespace {
 constexpr float kDeg = kGazeDegToRad;
 constexpr float kToDeg = 1.0f / kGazeDegToRad;
 
-// Field by field (the struct has padding, which memcmp would read).
-bool SameBits(const GazeOutput& a, const GazeOutput& b) {
-  const float fa[8] = {a.eye_yaw,  a.eye_pitch,  a.head_yaw, a.head_pitch,
-                       a.neck_yaw, a.neck_pitch, a.gaze_yaw, a.gaze_pitch};
-  const float fb[8] = {b.eye_yaw,  b.eye_pitch,  b.head_yaw, b.head_pitch,
-                       b.neck_yaw, b.neck_pitch, b.gaze_yaw, b.gaze_pitch};
-  return std::memcmp(fa, fb, sizeof(fa)) == 0 && a.head_moving == b.head_moving;
-}
-
 // One character driven frame by frame.
 struct Sim {
   GazeParams params;
@@ -379,24 +370,6 @@ TEST(Gaze, FrameRateIndependent) {
     for (float x : d) worst = std::max(worst, std::fabs(x));
   }
   EXPECT_LT(worst * kToDeg, 1.0f);
-}
-
-TEST(Gaze, Deterministic) {
-  auto run = [] {
-    Sim sim;
-    Random rng = Random::Make(3, 0x6A2E);
-    std::vector<GazeOutput> outs;
-    for (int f = 0; f < 2000; ++f) {
-      const float dt = rng.Uniform(0.002f, 0.05f);
-      outs.push_back(
-          sim.Step(dt, rng.Uniform(-1.5f, 1.5f), rng.Uniform(-0.8f, 0.8f), rng.Uniform() < 0.5f));
-    }
-    return outs;
-  };
-  const std::vector<GazeOutput> a = run();
-  const std::vector<GazeOutput> b = run();
-  ASSERT_EQ(a.size(), b.size());
-  for (size_t i = 0; i < a.size(); ++i) ASSERT_TRUE(SameBits(a[i], b[i])) << i;
 }
 
 TEST(Gaze, NonFiniteDesiredHoldsPreviousGaze) {

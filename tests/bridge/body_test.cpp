@@ -43,6 +43,52 @@ TEST(Breathing, RateMeasuredFromTheBreastboneEqualsTheDrive) {
   }
 }
 
+
+// enl_character_get_breathing is what a game syncs a breathing sound to, so it must say
+// what the pose shows: within each breath the breastbone's forward scale peaks when the
+// reported phase is at the end of inhalation (TI/TT = 0.37, docs/breathing.md), and the
+// time between two peaks is what the reported rates of those breaths give.
+TEST(Breathing, ReportedPhaseAndRateMatchThePose) {
+  constexpr float kFps = 120.0f, kInhale = 0.37f;
+  CharacterFixture f;
+  const enl_character c = f.Create(21);
+  ASSERT_EQ(enl_character_set_breathing(f.context(), c, 16.0f, 1.0f), ENL_OK);
+  const int bb = f.BoneIndex(c, "breastbone");
+  ASSERT_GE(bb, 0);
+  std::vector<float> z, phase, rate;
+  for (int i = 0; i < static_cast<int>(180 * kFps); ++i) {
+    ASSERT_EQ(enl_character_update(f.context(), c, 1.0f / kFps), ENL_OK);
+    enl_breathing_state b{};
+    ASSERT_EQ(enl_character_get_breathing(f.context(), c, &b), ENL_OK);
+    z.push_back(f.Bones(c)[bb].scale[2]);
+    phase.push_back(b.phase);
+    rate.push_back(b.rate_per_min);
+  }
+  // Breaths as the API reports them: from one wrap of the phase to the next.
+  std::vector<size_t> starts;
+  for (size_t i = 1; i < phase.size(); ++i)
+    if (phase[i] < phase[i - 1]) starts.push_back(i);
+  ASSERT_GT(starts.size(), 30u);
+  std::vector<size_t> peaks;
+  std::vector<float> periods;  // seconds, from the reported rate of each breath
+  for (size_t k = 0; k + 1 < starts.size(); ++k) {
+    size_t peak = starts[k];
+    for (size_t i = starts[k]; i < starts[k + 1]; ++i)
+      if (z[i] > z[peak]) peak = i;
+    // One frame advances the phase by rate / 60 / fps.
+    const float step = rate[peak] / 60.0f / kFps;
+    EXPECT_NEAR(phase[peak], kInhale, 1.5f * step) << "breath " << k;
+    peaks.push_back(peak);
+    periods.push_back(60.0f / rate[peak]);
+  }
+  // Peak to peak spans the rest of one breath and the inhalation of the next.
+  for (size_t k = 0; k + 1 < peaks.size(); ++k) {
+    const float measured = static_cast<float>(peaks[k + 1] - peaks[k]) / kFps;
+    const float reported = (1.0f - kInhale) * periods[k] + kInhale * periods[k + 1];
+    EXPECT_NEAR(measured, reported, 2.0f / kFps) << "breaths " << k << " and " << k + 1;
+  }
+}
+
 TEST(Breathing, BreastboneSwingsModestlyAndRestsAtOne) {
   CharacterFixture f;
   const enl_character c = f.Create(2);

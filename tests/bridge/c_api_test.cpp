@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <thread>
@@ -406,40 +409,120 @@ TEST(CApiHandles, DestroySwapsButOtherHandlesStayValid) {
   EXPECT_EQ(enl_character_update(f.context(), again, 0.1f), ENL_OK);
 }
 
+// A rig written by the test, whose driven bones all have a rest translation, rotation and
+// scale that are not identity, so that LOCAL = rest * OFFSET can be checked on every
+// component against the test's own composition. Names are Enliven's role names.
+struct RestBone {
+  const char* name;
+  float t[3], r[4], s[3];
+  int parent;
+};
+constexpr RestBone kRestBones[] = {
+    {"hips", {0.0f, 1.0f, 0.02f}, {0.0f, 0.0871557f, 0.0f, 0.9961947f}, {1.1f, 0.9f, 1.05f}, -1},
+    {"spine", {0.0f, 0.12f, 0.01f}, {0.0499792f, 0.0f, 0.0f, 0.9987503f}, {0.95f, 1.05f, 1.1f}, 0},
+    {"chest", {0.01f, 0.15f, -0.01f}, {0.0f, 0.0f, 0.0499792f, 0.9987503f}, {1.05f, 1.1f, 0.9f}, 1},
+    {"breastbone", {0.0f, 0.05f, 0.1f}, {0.0f, 0.0871557f, 0.0f, 0.9961947f}, {1.2f, 0.8f, 1.1f}, 2},
+    {"leftShoulder", {0.05f, 0.12f, 0.0f}, {0.0f, 0.0f, 0.258819f, 0.9659258f}, {0.9f, 1.1f, 1.2f}, 2},
+    {"rightShoulder", {-0.05f, 0.12f, 0.0f}, {0.0f, 0.0f, -0.258819f, 0.9659258f}, {1.1f, 1.2f, 0.9f}, 2},
+    {"neck", {0.0f, 0.18f, 0.0f}, {-0.0871557f, 0.0f, 0.0f, 0.9961947f}, {1.05f, 0.95f, 1.0f}, 2},
+    {"head", {0.0f, 0.095f, 0.01f}, {0.0f, 0.1305262f, 0.0f, 0.9914449f}, {0.9f, 1.1f, 1.05f}, 6},
+};
+
+std::string WriteRestRig() {
+  std::string nodes;
+  for (size_t i = 0; i < std::size(kRestBones); ++i) {
+    const RestBone& b = kRestBones[i];
+    std::string children;
+    for (size_t k = 0; k < std::size(kRestBones); ++k)
+      if (kRestBones[k].parent == static_cast<int>(i)) {
+        if (!children.empty()) children += ',';
+        children += std::to_string(k);
+      }
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  R"(%s{"name":"%s","translation":[%.9g,%.9g,%.9g],"rotation":[%.9g,%.9g,%.9g,%.9g],)"
+                  R"("scale":[%.9g,%.9g,%.9g]%s%s%s})",
+                  i ? "," : "", b.name, b.t[0], b.t[1], b.t[2], b.r[0], b.r[1], b.r[2], b.r[3],
+                  b.s[0], b.s[1], b.s[2], children.empty() ? "" : R"(,"children":[)",
+                  children.c_str(), children.empty() ? "" : "]");
+    nodes += buf;
+  }
+  const std::string path = std::string(ENLIVEN_TEST_OUTPUT_DIR) + "/rest_rig.gltf";
+  std::FILE* fp = std::fopen(path.c_str(), "wb");
+  EXPECT_NE(fp, nullptr);
+  if (fp) {
+    std::fprintf(fp, R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[%s]})",
+                 nodes.c_str());
+    std::fclose(fp);
+  }
+  return path;
+}
+
 TEST(CApiPose, WeightsStayInRangeAndLocalIsRestTimesOffset) {
   CharacterFixture f;
-  const enl_character c = f.Create(3);
+  enl_rig rig{};
+  ASSERT_EQ(enl_rig_create_from_file(f.context(), WriteRestRig().c_str(), &rig), ENL_OK)
+      << enl_last_error();
+  const enl_character c = f.CreateOn(rig, 3);
+  // Anger and a target, so that the chest, shoulders, neck and head all move.
+  ASSERT_EQ(enl_character_set_emotion(f.context(), c, ENL_EMOTION_ANGER, 1.0f), ENL_OK);
+  const float target[3] = {1.0f, 1.8f, 1.5f};
+  ASSERT_EQ(enl_character_set_attention_target(f.context(), c, target), ENL_OK);
   uint32_t nb = 0;
   ASSERT_EQ(enl_character_get_bone_count(f.context(), c, &nb), ENL_OK);
   std::vector<enl_bone_pose> local(nb), offset(nb);
+  std::vector<int> checked(std::size(kRestBones), 0);
+  float moved_t = 0.0f, moved_r = 0.0f, moved_s = 0.0f;
   for (int i = 0; i < 600; ++i) {
     ASSERT_EQ(enl_character_update(f.context(), c, 1.0f / 60.0f), ENL_OK);
     for (float w : f.Weights(c)) {
       ASSERT_GE(w, 0.0f);
       ASSERT_LE(w, 1.0f);
     }
+    if (i % 10 != 9) continue;
+    ASSERT_EQ(enl_character_get_bone_poses(f.context(), c, ENL_BONE_SPACE_LOCAL, local.data(), nb),
+              ENL_OK);
+    ASSERT_EQ(
+        enl_character_get_bone_poses(f.context(), c, ENL_BONE_SPACE_OFFSET, offset.data(), nb),
+        ENL_OK);
+    for (uint32_t b = 0; b < nb; ++b) {
+      ASSERT_EQ(local[b].bone_index, offset[b].bone_index);
+      const char* name = nullptr;
+      ASSERT_EQ(enl_character_get_bone_name(f.context(), c, b, &name), ENL_OK);
+      size_t k = 0;
+      while (k < std::size(kRestBones) && std::string(kRestBones[k].name) != name) ++k;
+      ASSERT_LT(k, std::size(kRestBones)) << name;
+      ++checked[k];
+      const RestBone& rest = kRestBones[k];
+      const enl_bone_pose& o = offset[b];
+      const enl_bone_pose& l = local[b];
+      // rest * offset: translation added, rotation applied after rest (Hamilton product
+      // rest.r * offset.r, (x, y, z, w)), scale multiplied.
+      const float* p = rest.r;
+      const float* q = o.rotation;
+      const float r[4] = {p[3] * q[0] + p[0] * q[3] + p[1] * q[2] - p[2] * q[1],
+                          p[3] * q[1] - p[0] * q[2] + p[1] * q[3] + p[2] * q[0],
+                          p[3] * q[2] + p[0] * q[1] - p[1] * q[0] + p[2] * q[3],
+                          p[3] * q[3] - p[0] * q[0] - p[1] * q[1] - p[2] * q[2]};
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(l.translation[a], rest.t[a] + o.translation[a], 1e-6f) << name;
+        EXPECT_NEAR(l.scale[a], rest.s[a] * o.scale[a], 1e-6f) << name;
+        moved_t = std::max(moved_t, std::fabs(o.translation[a]));
+        moved_s = std::max(moved_s, std::fabs(o.scale[a] - 1.0f));
+      }
+      for (int a = 0; a < 4; ++a) EXPECT_NEAR(l.rotation[a], r[a], 1e-6f) << name;
+      moved_r = std::max(moved_r, std::fabs(o.rotation[3] - 1.0f));
+    }
   }
-  ASSERT_EQ(enl_character_get_bone_poses(f.context(), c, ENL_BONE_SPACE_LOCAL, local.data(), nb),
-            ENL_OK);
-  ASSERT_EQ(enl_character_get_bone_poses(f.context(), c, ENL_BONE_SPACE_OFFSET, offset.data(), nb),
-            ENL_OK);
-  bool has_head = false;
-  for (uint32_t b = 0; b < nb; ++b) {
-    const char* name = nullptr;
-    ASSERT_EQ(enl_character_get_bone_name(f.context(), c, b, &name), ENL_OK);
-    has_head |= std::string(name) == "head";
-    EXPECT_EQ(local[b].bone_index, offset[b].bone_index);
-    // The built-in rig's rest rotations are identity and its rest scales 1, so the local
-    // rotation and scale equal the offset's.
-    for (int k = 0; k < 4; ++k) EXPECT_NEAR(local[b].rotation[k], offset[b].rotation[k], 1e-6f);
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(local[b].scale[k], offset[b].scale[k], 1e-6f);
-    const float q = local[b].rotation[0] * local[b].rotation[0] +
-                    local[b].rotation[1] * local[b].rotation[1] +
-                    local[b].rotation[2] * local[b].rotation[2] +
-                    local[b].rotation[3] * local[b].rotation[3];
-    EXPECT_NEAR(q, 1.0f, 1e-5f);
+  for (size_t k = 0; k < std::size(kRestBones); ++k) {
+    if (std::string(kRestBones[k].name) != "hips" && std::string(kRestBones[k].name) != "spine") {
+      EXPECT_GT(checked[k], 0) << kRestBones[k].name << " is not driven";
+    }
   }
-  EXPECT_TRUE(has_head);
+  // The offsets were not identity, so every component of the composition was exercised.
+  EXPECT_GT(moved_t, 1e-4f);
+  EXPECT_GT(moved_r, 1e-5f);
+  EXPECT_GT(moved_s, 1e-3f);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <memory>
 
@@ -731,6 +732,37 @@ TEST(GazeApi, RefusesBadInput) {
   EXPECT_EQ(enl_context_set_gaze_desc(nullptr, &good), ENL_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(enl_context_set_gaze_desc(ctx, nullptr), ENL_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(enl_context_get_gaze_desc(ctx, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+}
+
+
+// The gaze's promise of determinism, read where a game reads it: two characters with the
+// same seed and the same calls look the same way bit for bit (gaze state and eye/head
+// bones), one with another seed does not.
+TEST(Gaze, SameSeedSameGazeBitsDifferentSeedsDiffer) {
+  CharacterFixture f;
+  const enl_character c[3] = {f.Create(5), f.Create(5), f.Create(6)};
+  bool other_differs = false;
+  for (int frame = 0; frame < 1800; ++frame) {
+    // Wander, then follow a moving target, then wander again.
+    for (enl_character ch : c) {
+      if (frame == 600 || (frame > 600 && frame < 1200)) {
+        const float a = 0.02f * static_cast<float>(frame);
+        const float p[3] = {1.5f * std::sin(a), 1.6f + 0.3f * std::cos(a), 2.0f};
+        ASSERT_EQ(enl_character_set_attention_target(f.context(), ch, p), ENL_OK);
+      } else if (frame == 1200) {
+        ASSERT_EQ(enl_character_clear_attention_target(f.context(), ch), ENL_OK);
+      }
+    }
+    ASSERT_EQ(enl_context_update(f.context(), 1.0f / 60.0f), ENL_OK);
+    enl_gaze_state g[3];
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(enl_character_get_gaze(f.context(), c[k], &g[k]), ENL_OK);
+    ASSERT_EQ(std::memcmp(&g[0], &g[1], sizeof(enl_gaze_state)), 0) << "frame " << frame;
+    const auto b0 = f.Bones(c[0], ENL_BONE_SPACE_LOCAL), b1 = f.Bones(c[1], ENL_BONE_SPACE_LOCAL);
+    ASSERT_EQ(std::memcmp(b0.data(), b1.data(), b0.size() * sizeof(enl_bone_pose)), 0)
+        << "frame " << frame;
+    other_differs |= std::memcmp(&g[0], &g[2], sizeof(enl_gaze_state)) != 0;
+  }
+  EXPECT_TRUE(other_differs);
 }
 
 }  // namespace
