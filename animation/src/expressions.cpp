@@ -565,7 +565,10 @@ struct ExpressionEvaluator::State {
   std::vector<size_t> output_slot;                   // by program = output column
   std::vector<double> lo, hi;                        // by program
   std::vector<std::unique_ptr<mu::Parser>> parsers;  // by program; null if it failed to build
-  std::vector<float> inputs, outputs;                // column k at [k * capacity, +capacity)
+  // Column k at [k * capacity, +capacity). Inputs are doubles, as muParser computes: the
+  // time channel (seconds since the character was made) needs them after a long session.
+  std::vector<double> inputs;
+  std::vector<float> outputs;
 };
 
 ExpressionEvaluator::ExpressionEvaluator(std::shared_ptr<const ExpressionSet> set, size_t capacity)
@@ -593,7 +596,7 @@ ExpressionEvaluator::ExpressionEvaluator(std::shared_ptr<const ExpressionSet> se
     s.hi.push_back(p.max);
   }
   s.slots.assign(slot_count, 0.0);
-  s.inputs.assign(s.input_slot.size() * capacity_, 0.0f);
+  s.inputs.assign(s.input_slot.size() * capacity_, 0.0);
   s.outputs.assign(s.output_slot.size() * capacity_, 0.0f);
 
   for (const Program& p : impl.programs) {
@@ -615,7 +618,7 @@ ExpressionEvaluator::ExpressionEvaluator(std::shared_ptr<const ExpressionSet> se
 
 ExpressionEvaluator::~ExpressionEvaluator() = default;
 
-std::span<float> ExpressionEvaluator::input(int32_t id) {
+std::span<double> ExpressionEvaluator::input(int32_t id) {
   const State& s = *state_;
   if (id < 0 || static_cast<size_t>(id) >= s.input_column.size()) return {};
   const int32_t k = s.input_column[static_cast<size_t>(id)];
@@ -640,7 +643,7 @@ void ExpressionEvaluator::Evaluate(size_t count) {
   try {
     for (size_t i = 0; i < count; ++i) {
       for (size_t k = 0; k < input_count; ++k)
-        slots[s.input_slot[k]] = static_cast<double>(s.inputs[k * capacity_ + i]);
+        slots[s.input_slot[k]] = s.inputs[k * capacity_ + i];
       for (size_t k = 0; k < program_count; ++k) {
         const double value = s.parsers[k] ? s.parsers[k]->Eval() : 0.0;
         slots[s.output_slot[k]] = Limit(value, s.lo[k], s.hi[k]);

@@ -358,8 +358,10 @@ namespace enliven::bridge {
 namespace {
 
 // Reads channel `id` of one character (expression_channels.h's layout).
-float ReadChannel(const PoseBuffers& pose, const animation::BreathingOutput& breathing,
-                  const animation::GripOutput& grip, double time, int32_t id) {
+// Double because of `time`: as a float it would step by 7.8 ms after a day of play (the
+// float spacing at 86400), and time-relative expressions would move unevenly.
+double ReadChannel(const PoseBuffers& pose, const animation::BreathingOutput& breathing,
+                   const animation::GripOutput& grip, double time, int32_t id) {
   const RigEntry& rig = *pose.rig;
   if (id < kMorphChannelBase) {
     const int32_t role = id / kBoneComponentCount;
@@ -375,7 +377,7 @@ float ReadChannel(const PoseBuffers& pose, const animation::BreathingOutput& bre
   if (id < kStateChannelBase)  // a channel the rig lacks reads its own slot
     return pose.weights[static_cast<size_t>(rig.face_index[static_cast<size_t>(id - kMorphChannelBase)])];
   switch (static_cast<StateChannel>(id - kStateChannelBase)) {
-    case StateChannel::kTime: return static_cast<float>(time);
+    case StateChannel::kTime: return time;
     case StateChannel::kBreathRate: return breathing.rate_per_min;
     case StateChannel::kBreathPhase: return breathing.phase;
     case StateChannel::kBreathLung: return breathing.lung;

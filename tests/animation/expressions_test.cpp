@@ -61,7 +61,7 @@ float EvaluateOne(const std::shared_ptr<const ExpressionSet>& set,
                   const std::vector<std::pair<const char*, float>>& inputs, const char* output) {
   ExpressionEvaluator evaluator(set, 1);
   for (const auto& [name, value] : inputs) {
-    std::span<float> column = evaluator.input(space.Find(name));
+    std::span<double> column = evaluator.input(space.Find(name));
     EXPECT_EQ(column.size(), 1u) << name << " is not an input of the set";
     if (!column.empty()) column[0] = value;
   }
@@ -100,7 +100,7 @@ TEST(ExpressionSet, BicepsFollowsElbowWithinLimits) {
   const float rot_x[] = {0.0f, 120.0f, 60.0f, -30.0f, 200.0f};
   const float expected[] = {1.0f, 1.5f, 1.25f, 1.0f, 1.5f};  // the last two clamped
   ExpressionEvaluator evaluator(set, 5);
-  std::span<float> in = evaluator.input(elbow);
+  std::span<double> in = evaluator.input(elbow);
   ASSERT_EQ(in.size(), 5u);
   std::copy(std::begin(rot_x), std::end(rot_x), in.begin());
   evaluator.Evaluate(5);
@@ -115,7 +115,7 @@ TEST(ExpressionEvaluator, ThousandCharactersGetTheirOwnResults) {
   ASSERT_NE(set, nullptr);
   constexpr size_t kCount = 1000;
   ExpressionEvaluator evaluator(set, kCount);
-  std::span<float> in = evaluator.input(space.Find("leftLowerArm.rotX"));
+  std::span<double> in = evaluator.input(space.Find("leftLowerArm.rotX"));
   for (size_t i = 0; i < kCount; ++i) in[i] = -20.0f + 0.15f * static_cast<float>(i);
   evaluator.Evaluate(kCount);
   std::span<const float> out = evaluator.output(space.Find("leftBiceps.scale"));
@@ -130,8 +130,8 @@ TEST(ExpressionEvaluator, EvaluatesOnlyTheCountedCharacters) {
   auto set = CompileOrFail({{"y", "x + 1"}}, space);
   ASSERT_NE(set, nullptr);
   ExpressionEvaluator evaluator(set, 4);
-  std::span<float> in = evaluator.input(space.Find("x"));
-  for (float& v : in) v = 1.0f;
+  std::span<double> in = evaluator.input(space.Find("x"));
+  for (double& v : in) v = 1.0;
   evaluator.Evaluate(2);
   std::span<const float> out = evaluator.output(space.Find("y"));
   EXPECT_EQ(out[0], 2.0f);
@@ -169,7 +169,7 @@ TEST(ExpressionSet, ChainRunsInDependencyOrderWhateverTheGivenOrder) {
   EXPECT_EQ(set->inputs()[0], space.Find("x"));
 
   ExpressionEvaluator evaluator(set, 2);
-  std::span<float> x = evaluator.input(space.Find("x"));
+  std::span<double> x = evaluator.input(space.Find("x"));
   x[0] = 3.0f;
   x[1] = -1.0f;
   evaluator.Evaluate(2);
@@ -532,7 +532,7 @@ std::vector<float> RunFrames(const std::shared_ptr<const ExpressionSet>& set, si
   std::vector<float> results;
   for (int frame = 0; frame < frames; ++frame) {
     for (int32_t id : set->inputs()) {
-      std::span<float> in = evaluator.input(id);
+      std::span<double> in = evaluator.input(id);
       for (size_t i = 0; i < count; ++i)
         in[i] = std::sin(0.01f * static_cast<float>(i) + 0.1f * static_cast<float>(frame) +
                          static_cast<float>(id)) *
@@ -576,7 +576,7 @@ TEST(ExpressionEvaluator, EvaluateDoesNotAllocate) {
   ASSERT_NE(set, nullptr);
   ExpressionEvaluator evaluator(set, 256);
   for (int32_t id : set->inputs())
-    for (float& v : evaluator.input(id)) v = 10.0f;
+    for (double& v : evaluator.input(id)) v = 10.0;
   {
     test::CountAllocations counter;
     evaluator.Evaluate(256);

@@ -181,5 +181,39 @@ TEST(Expressions, ApiRejectsBadInput) {
             ENL_ERROR_INVALID_HANDLE);
 }
 
+// After a day of play a time-relative expression still moves by the same amount every
+// frame: `time` reaches the expression in double (docs/expressions.md), not as a float
+// whose spacing at 86400 s is 7.8 ms.
+TEST(Expressions, TimeStaysExactAfterADayOfPlay) {
+  CharacterFixture f;
+  const enl_character c = f.Create(4);
+  constexpr double kT0 = 86400.0;
+  enl_expression_desc d{};
+  d.output = "jawOpen";
+  d.expression = "(time - 86400) / 2";
+  d.min = 0.0f;
+  d.max = 1.0f;
+  d.has_limits = 1;
+  enl_expressions set{};
+  ASSERT_EQ(enl_expressions_create(f.context(), &d, 1, &set, nullptr), ENL_OK) << enl_last_error();
+  ASSERT_EQ(enl_character_set_expressions(f.context(), c, set), ENL_OK);
+  for (int i = 0; i < 1440; ++i) ASSERT_EQ(enl_character_update(f.context(), c, 60.0f), ENL_OK);
+  const int jaw = f.MorphIndex(c, "jawOpen");
+  ASSERT_GE(jaw, 0);
+  double t = 0.0;
+  float last = -1.0f;
+  for (int frame = 0; frame < 60; ++frame) {
+    ASSERT_EQ(enl_character_update(f.context(), c, 1.0f / 60.0f), ENL_OK);
+    ASSERT_EQ(enl_character_get_time(f.context(), c, &t), ENL_OK);
+    const float w = f.Weights(c)[jaw];
+    EXPECT_NEAR(w, (t - kT0) / 2.0, 1e-6) << "t = " << t;
+    if (last >= 0.0f) {
+      EXPECT_NEAR(w - last, 1.0 / 120.0, 1e-5) << "frame " << frame;
+    }
+    last = w;
+  }
+  EXPECT_GT(last, 0.45f);
+}
+
 }  // namespace
 }  // namespace enliven::test

@@ -95,7 +95,7 @@ class ExpressionSet {
 };
 
 /// Per-thread evaluation state for one set: its own muParser parsers, bound to its own
-/// per-channel slots, and float columns for up to `capacity` characters. Built outside the
+/// per-channel slots, and columns for up to `capacity` characters (double inputs, float outputs). Built outside the
 /// frame (allocates); Evaluate never allocates, throws, locks or starts threads.
 class ExpressionEvaluator {
  public:
@@ -104,9 +104,10 @@ class ExpressionEvaluator {
   ExpressionEvaluator(const ExpressionEvaluator&) = delete;
   ExpressionEvaluator& operator=(const ExpressionEvaluator&) = delete;
 
-  /// The input column of channel `id` (one float per character, `count` used), to fill.
-  /// Only ids in set->inputs() have a column; others return an empty span.
-  std::span<float> input(int32_t id);
+  /// The input column of channel `id` (one value per character, `count` used), to fill.
+  /// Only ids in set->inputs() have a column; others return an empty span. Double, so that
+  /// the `time` channel stays exact to well under a frame after days of play.
+  std::span<double> input(int32_t id);
   /// The output column of channel `id` after Evaluate (only ids in set->outputs()).
   std::span<const float> output(int32_t id) const;
 
