@@ -83,7 +83,9 @@ SkeletonLayout MakeSkeletonLayout() {
 
 }  // namespace character
 
-RigDesc MakeDefaultCharacterDesc() {
+namespace {
+
+RigDesc GenerateDefaultCharacterDesc() {
   using namespace character;
   const SkeletonLayout skeleton = MakeSkeletonLayout();
   RigDesc desc;
@@ -125,6 +127,17 @@ RigDesc MakeDefaultCharacterDesc() {
   }
   desc.mesh = std::move(mesh);
   return desc;
+}
+
+}  // namespace
+
+RigDesc MakeDefaultCharacterDesc() {
+  // Generating the mesh and its 52 morph targets (dense deltas, then their normals) took
+  // about 280 ms per call in release, and the result never changes: it is made once per
+  // process and copied. A function-local static is initialised once even when several
+  // threads call at once, and again on the next call if generation throws (bad_alloc).
+  static const RigDesc kDesc = GenerateDefaultCharacterDesc();
+  return kDesc;
 }
 
 }  // namespace enliven::animation
