@@ -5,10 +5,13 @@
 // what the lids do. Numbers from shared/HUMAN_DATA.md sections 1-3 (docs/gaze.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "enliven/animation/gltf_io.h"
 #include "enliven/animation/random.h"
@@ -763,6 +766,53 @@ TEST(Gaze, SameSeedSameGazeBitsDifferentSeedsDiffer) {
     other_differs |= std::memcmp(&g[0], &g[2], sizeof(enl_gaze_state)) != 0;
   }
   EXPECT_TRUE(other_differs);
+}
+
+// A rig whose only bone is a head with a rotated rest pose (10 degrees about Y) and no neck
+// turns toward a target as one whose head rests straight does: the face's world forward,
+// rest facing (+Z) carried by the posed head, measured by forward kinematics.
+TEST(Gaze, HeadWithRotatedRestAndNoNeckTurnsToTheTarget) {
+  auto write = [](const char* file, const char* rotation) {
+    const std::string path = std::string(ENLIVEN_TEST_OUTPUT_DIR) + "/" + file;
+    std::FILE* fp = std::fopen(path.c_str(), "wb");
+    EXPECT_NE(fp, nullptr);
+    if (fp) {
+      std::fprintf(fp, R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
+                       R"("nodes":[{"name":"Head","rotation":[%s]}]})", rotation);
+      std::fclose(fp);
+    }
+    return path;
+  };
+  const glm::quat rests[2] = {glm::quat(1.0f, 0.0f, 0.0f, 0.0f),
+                              glm::quat(0.9961947f, 0.0f, 0.0871557f, 0.0f)};  // w, x, y, z
+  const std::string paths[2] = {write("head_straight.gltf", "0, 0, 0, 1"),
+                                write("head_rotated.gltf", "0, 0.0871557, 0, 0.9961947")};
+  float yaw_deg[2] = {0.0f, 0.0f}, pitch_deg[2] = {0.0f, 0.0f};
+  for (int k = 0; k < 2; ++k) {
+    CharacterFixture f;
+    enl_rig rig{};
+    ASSERT_EQ(enl_rig_create_from_file(f.context(), paths[k].c_str(), &rig), ENL_OK)
+        << enl_last_error();
+    const enl_character c = f.CreateOn(rig, 8);
+    ASSERT_EQ(enl_character_set_gaze_wander(f.context(), c, 0.0f, 0.0f), ENL_OK);
+    // 40 degrees to the character's left (+X when facing +Z), 2 m away and 0.7 m up, so
+    // that the turn does not commute with the rest's rotation about Y.
+    const float target[3] = {2.0f * std::sin(0.6981317f), 0.7f, 2.0f * std::cos(0.6981317f)};
+    ASSERT_EQ(enl_character_set_attention_target(f.context(), c, target), ENL_OK);
+    for (int i = 0; i < 180; ++i) ASSERT_EQ(enl_character_update(f.context(), c, 1.0f / 60.0f), ENL_OK);
+    const int head = f.BoneIndex(c, "Head");
+    ASSERT_GE(head, 0);
+    const enl_bone_pose p = f.Bones(c, ENL_BONE_SPACE_LOCAL)[head];
+    const glm::quat local(p.rotation[3], p.rotation[0], p.rotation[1], p.rotation[2]);
+    const glm::vec3 forward = local * (glm::inverse(rests[k]) * glm::vec3(0.0f, 0.0f, 1.0f));
+    yaw_deg[k] = std::atan2(forward.x, forward.z) * 57.29578f;
+    pitch_deg[k] = std::asin(std::clamp(forward.y, -1.0f, 1.0f)) * 57.29578f;
+  }
+  EXPECT_GT(yaw_deg[0], 10.0f);  // the straight head turns toward the target
+  EXPECT_GT(pitch_deg[0], 5.0f);
+  EXPECT_NEAR(yaw_deg[1], yaw_deg[0], 1.0f) << "straight " << yaw_deg[0] << ", rotated " << yaw_deg[1];
+  EXPECT_NEAR(pitch_deg[1], pitch_deg[0], 1.0f)
+      << "straight " << pitch_deg[0] << ", rotated " << pitch_deg[1];
 }
 
 }  // namespace
