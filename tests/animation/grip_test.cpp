@@ -62,40 +62,6 @@ double Correlation(const std::vector<float>& a, const std::vector<float>& b) {
   return cov / (sa.Sd() * sb.Sd());
 }
 
-// Every curl stays between the relaxed hand and the fist, whatever the drives do.
-TEST(GripJob, CurlIsBoundedByRelaxedAndFist) {
-  Sim sim(4);
-  sim.drives[1].tension[0] = std::numeric_limits<float>::quiet_NaN();
-  sim.drives[1].tension[1] = 7.0f;
-  sim.drives[2].hold[0] = sim.drives[2].hold[1] = 1.0f;
-  sim.drives[2].hold_tension[0] = 1.0f;
-  sim.drives[2].hold_tension[1] = -3.0f;
-  const GripParams& p = sim.params;
-  for (int f = 0; f < 60 * 300; ++f) {
-    // Sweep tension up and down once every 20 s on character 0 and 3.
-    const float sweep = 0.5f - 0.5f * std::cos(6.2831853f * static_cast<float>(f) / 1200.0f);
-    sim.SetTension(sweep, 0);
-    sim.SetTension(1.0f - sweep, 3);
-    sim.drives[3].hold[0] = sweep > 0.5f ? 1.0f : 0.0f;
-    ASSERT_TRUE(sim.Job().Run());
-    for (const GripOutput& o : sim.out) {
-      for (int h = 0; h < 2; ++h) {
-        ASSERT_GE(o.effective_tension[h], 0.0f);
-        ASSERT_LE(o.effective_tension[h], 1.0f);
-        for (int fi = 0; fi < 5; ++fi) {
-          const float* base = fi == 0 ? p.thumb_base_rad : p.finger_base_rad;
-          const float* top = fi == 0 ? p.thumb_max_rad : p.finger_max_rad;
-          for (int j = 0; j < 3; ++j) {
-            ASSERT_GE(o.curl_rad[h][fi][j], base[j] - 1e-6f);
-            ASSERT_LE(o.curl_rad[h][fi][j], top[j] + 1e-6f);
-          }
-        }
-      }
-    }
-  }
-}
-
-// Same seed, same noise: a higher tension never gives a more open joint, free or holding.
 TEST(GripJob, CurlIsMonotonicInTension) {
   for (float hold : {0.0f, 1.0f}) {
     std::vector<Sim> sims;

@@ -4,7 +4,9 @@
 // reads (docs/breathing.md, docs/grip_and_noise.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "support/character_fixture.h"
 
@@ -292,6 +294,55 @@ TEST(BodyApi, RejectsBadInput) {
             ENL_ERROR_INVALID_HANDLE);
   EXPECT_EQ(enl_character_clear_input_bones(nullptr, c), ENL_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(enl_character_clear_input_bones(ctx, dead), ENL_ERROR_INVALID_HANDLE);
+}
+
+// Grip as the pose shows it: each finger joint's flexion (the angle of its OFFSET
+// rotation), averaged over 2 s once the hand has settled, rises with the tension set, and
+// a fist stays within the active ranges of the hand (fingers MCP / PIP / DIP 90 / 100 /
+// 80 deg, thumb MCP / IP 55 / 80 deg; clinical norms, grip.h) while curling past a
+// functional grasp's 61 / 60 / 39 deg (Hume 1990).
+TEST(Grip, CurlRisesWithTensionAndAFistStaysAnatomical) {
+  const char* const fingers[5] = {"Thumb", "Index", "Middle", "Ring", "Little"};
+  const char* const finger_joints[3] = {"Proximal", "Intermediate", "Distal"};
+  const char* const thumb_joints[3] = {"Metacarpal", "Proximal", "Distal"};
+  const float tensions[5] = {0.0f, 0.25f, 0.5f, 0.75f, 1.0f};
+  double curl[5][5][3] = {};  // [tension][finger][joint], degrees
+  for (int t = 0; t < 5; ++t) {
+    CharacterFixture f;
+    const enl_character c = f.Create(12);
+    ASSERT_EQ(enl_character_set_grip(f.context(), c, ENL_HAND_LEFT, tensions[t]), ENL_OK);
+    int bone[5][3];
+    for (int fi = 0; fi < 5; ++fi)
+      for (int j = 0; j < 3; ++j) {
+        const std::string name = std::string("left") + fingers[fi] +
+                                 (fi == 0 ? thumb_joints[j] : finger_joints[j]);
+        bone[fi][j] = f.BoneIndex(c, name.c_str());
+        ASSERT_GE(bone[fi][j], 0) << name;
+      }
+    for (int i = 0; i < 180; ++i) ASSERT_EQ(enl_character_update(f.context(), c, 1.0f / 60.0f), ENL_OK);
+    for (int i = 0; i < 120; ++i) {
+      ASSERT_EQ(enl_character_update(f.context(), c, 1.0f / 60.0f), ENL_OK);
+      const auto pose = f.Bones(c);
+      for (int fi = 0; fi < 5; ++fi)
+        for (int j = 0; j < 3; ++j) {
+          const float w = std::fabs(pose[bone[fi][j]].rotation[3]);
+          curl[t][fi][j] += 2.0 * std::acos(std::min(w, 1.0f)) * 180.0 / kPi / 120.0;
+        }
+    }
+  }
+  for (int fi = 0; fi < 5; ++fi)
+    for (int j = 0; j < 3; ++j)
+      for (int t = 1; t < 5; ++t)
+        EXPECT_GT(curl[t][fi][j], curl[t - 1][fi][j] + 1.0)
+            << fingers[fi] << " joint " << j << " at tension " << tensions[t];
+  const double finger_max[3] = {90.0, 100.0, 80.0}, grasp[3] = {61.0, 60.0, 39.0};
+  for (int fi = 1; fi < 5; ++fi)
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_LE(curl[4][fi][j], finger_max[j]) << fingers[fi] << " joint " << j;
+      EXPECT_GE(curl[4][fi][j], grasp[j]) << fingers[fi] << " joint " << j;
+    }
+  EXPECT_LE(curl[4][0][1], 55.0);  // thumb MCP
+  EXPECT_LE(curl[4][0][2], 80.0);  // thumb IP
 }
 
 }  // namespace
