@@ -187,9 +187,21 @@ void CharacterPool::Destroy(uint32_t dense) {
   free_slots_.push_back(slot);
 }
 
+int CharacterPool::AcquireUpdateSlot() { return AcquireBit(busy_updates_, kMaxConcurrentUpdates); }
+
+void CharacterPool::ReleaseUpdateSlot(int slot) {
+  busy_updates_.fetch_and(~(1u << slot), std::memory_order_release);
+}
+
 bool CharacterPool::Update(uint32_t first, uint32_t count, float dt) {
-  const int update_slot = AcquireBit(busy_updates_, kMaxConcurrentUpdates);
+  const int update_slot = AcquireUpdateSlot();
   if (update_slot < 0) return false;
+  UpdateInSlot(first, count, dt, update_slot);
+  ReleaseUpdateSlot(update_slot);
+  return true;
+}
+
+void CharacterPool::UpdateInSlot(uint32_t first, uint32_t count, float dt, int update_slot) {
   const std::span<animation::BlinkDrives> blink_drives = Slice(blink_drives_, first, count);
 
   // 1. AI state -> smoothed affect -> profile outputs -> drives (the game's own drive
@@ -238,8 +250,6 @@ bool CharacterPool::Update(uint32_t first, uint32_t count, float dt) {
   //    targets: VRM presets, mapped emotions).
   for (uint32_t i = first; i < first + count; ++i)
     if (!pose_[i].rig->retarget.empty()) RunRetarget(i);
-  busy_updates_.fetch_and(~(1u << update_slot), std::memory_order_release);
-  return true;
 }
 
 void CharacterPool::ApplyProfileDrives(uint32_t first, uint32_t count) {
@@ -348,8 +358,10 @@ namespace enliven::bridge {
 namespace {
 
 // Reads channel `id` of one character (expression_channels.h's layout).
-float ReadChannel(const PoseBuffers& pose, const animation::BreathingOutput& breathing,
-                  const animation::GripOutput& grip, double time, int32_t id) {
+// Double because of `time`: as a float it would step by 7.8 ms after a day of play (the
+// float spacing at 86400), and time-relative expressions would move unevenly.
+double ReadChannel(const PoseBuffers& pose, const animation::BreathingOutput& breathing,
+                   const animation::GripOutput& grip, double time, int32_t id) {
   const RigEntry& rig = *pose.rig;
   if (id < kMorphChannelBase) {
     const int32_t role = id / kBoneComponentCount;
@@ -365,7 +377,7 @@ float ReadChannel(const PoseBuffers& pose, const animation::BreathingOutput& bre
   if (id < kStateChannelBase)  // a channel the rig lacks reads its own slot
     return pose.weights[static_cast<size_t>(rig.face_index[static_cast<size_t>(id - kMorphChannelBase)])];
   switch (static_cast<StateChannel>(id - kStateChannelBase)) {
-    case StateChannel::kTime: return static_cast<float>(time);
+    case StateChannel::kTime: return time;
     case StateChannel::kBreathRate: return breathing.rate_per_min;
     case StateChannel::kBreathPhase: return breathing.phase;
     case StateChannel::kBreathLung: return breathing.lung;

@@ -4,7 +4,9 @@
 // reads (docs/breathing.md, docs/grip_and_noise.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "support/character_fixture.h"
 
@@ -40,6 +42,52 @@ TEST(Breathing, RateMeasuredFromTheBreastboneEqualsTheDrive) {
       ASSERT_EQ(enl_character_set_breathing(f.context(), c, rate, 1.0f), ENL_OK);
       EXPECT_NEAR(BreathsPerMinute(f, c, fps, 900.0), rate, 0.5) << "fps " << fps;
     }
+  }
+}
+
+
+// enl_character_get_breathing is what a game syncs a breathing sound to, so it must say
+// what the pose shows: within each breath the breastbone's forward scale peaks when the
+// reported phase is at the end of inhalation (TI/TT = 0.37, docs/breathing.md), and the
+// time between two peaks is what the reported rates of those breaths give.
+TEST(Breathing, ReportedPhaseAndRateMatchThePose) {
+  constexpr float kFps = 120.0f, kInhale = 0.37f;
+  CharacterFixture f;
+  const enl_character c = f.Create(21);
+  ASSERT_EQ(enl_character_set_breathing(f.context(), c, 16.0f, 1.0f), ENL_OK);
+  const int bb = f.BoneIndex(c, "breastbone");
+  ASSERT_GE(bb, 0);
+  std::vector<float> z, phase, rate;
+  for (int i = 0; i < static_cast<int>(180 * kFps); ++i) {
+    ASSERT_EQ(enl_character_update(f.context(), c, 1.0f / kFps), ENL_OK);
+    enl_breathing_state b{};
+    ASSERT_EQ(enl_character_get_breathing(f.context(), c, &b), ENL_OK);
+    z.push_back(f.Bones(c)[bb].scale[2]);
+    phase.push_back(b.phase);
+    rate.push_back(b.rate_per_min);
+  }
+  // Breaths as the API reports them: from one wrap of the phase to the next.
+  std::vector<size_t> starts;
+  for (size_t i = 1; i < phase.size(); ++i)
+    if (phase[i] < phase[i - 1]) starts.push_back(i);
+  ASSERT_GT(starts.size(), 30u);
+  std::vector<size_t> peaks;
+  std::vector<float> periods;  // seconds, from the reported rate of each breath
+  for (size_t k = 0; k + 1 < starts.size(); ++k) {
+    size_t peak = starts[k];
+    for (size_t i = starts[k]; i < starts[k + 1]; ++i)
+      if (z[i] > z[peak]) peak = i;
+    // One frame advances the phase by rate / 60 / fps.
+    const float step = rate[peak] / 60.0f / kFps;
+    EXPECT_NEAR(phase[peak], kInhale, 1.5f * step) << "breath " << k;
+    peaks.push_back(peak);
+    periods.push_back(60.0f / rate[peak]);
+  }
+  // Peak to peak spans the rest of one breath and the inhalation of the next.
+  for (size_t k = 0; k + 1 < peaks.size(); ++k) {
+    const float measured = static_cast<float>(peaks[k + 1] - peaks[k]) / kFps;
+    const float reported = (1.0f - kInhale) * periods[k] + kInhale * periods[k + 1];
+    EXPECT_NEAR(measured, reported, 2.0f / kFps) << "breaths " << k << " and " << k + 1;
   }
 }
 
@@ -246,6 +294,57 @@ TEST(BodyApi, RejectsBadInput) {
             ENL_ERROR_INVALID_HANDLE);
   EXPECT_EQ(enl_character_clear_input_bones(nullptr, c), ENL_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(enl_character_clear_input_bones(ctx, dead), ENL_ERROR_INVALID_HANDLE);
+}
+
+// Grip as the pose shows it: each finger joint's flexion (the angle of its OFFSET
+// rotation), averaged over 2 s once the hand has settled, rises with the tension set, and
+// a fist stays within the active ranges of the hand (fingers MCP / PIP / DIP 90 / 100 /
+// 80 deg, thumb MCP / IP 55 / 80 deg; clinical norms, grip.h) while curling past a
+// functional grasp's 61 / 60 / 39 deg (Hume 1990).
+TEST(Grip, CurlRisesWithTensionAndAFistStaysAnatomical) {
+  // The built-in hand's three fingers (it has no ring or little finger bones).
+  constexpr int kFingers = 3;
+  const char* const fingers[kFingers] = {"Thumb", "Index", "Middle"};
+  const char* const finger_joints[3] = {"Proximal", "Intermediate", "Distal"};
+  const char* const thumb_joints[3] = {"Metacarpal", "Proximal", "Distal"};
+  const float tensions[5] = {0.0f, 0.25f, 0.5f, 0.75f, 1.0f};
+  double curl[5][kFingers][3] = {};  // [tension][finger][joint], degrees
+  for (int t = 0; t < 5; ++t) {
+    CharacterFixture f;
+    const enl_character c = f.Create(12);
+    ASSERT_EQ(enl_character_set_grip(f.context(), c, ENL_HAND_LEFT, tensions[t]), ENL_OK);
+    int bone[kFingers][3];
+    for (int fi = 0; fi < kFingers; ++fi)
+      for (int j = 0; j < 3; ++j) {
+        const std::string name = std::string("left") + fingers[fi] +
+                                 (fi == 0 ? thumb_joints[j] : finger_joints[j]);
+        bone[fi][j] = f.BoneIndex(c, name.c_str());
+        ASSERT_GE(bone[fi][j], 0) << name;
+      }
+    for (int i = 0; i < 180; ++i) ASSERT_EQ(enl_character_update(f.context(), c, 1.0f / 60.0f), ENL_OK);
+    for (int i = 0; i < 120; ++i) {
+      ASSERT_EQ(enl_character_update(f.context(), c, 1.0f / 60.0f), ENL_OK);
+      const auto pose = f.Bones(c);
+      for (int fi = 0; fi < kFingers; ++fi)
+        for (int j = 0; j < 3; ++j) {
+          const float w = std::fabs(pose[bone[fi][j]].rotation[3]);
+          curl[t][fi][j] += 2.0 * std::acos(std::min(w, 1.0f)) * 180.0 / kPi / 120.0;
+        }
+    }
+  }
+  for (int fi = 0; fi < kFingers; ++fi)
+    for (int j = 0; j < 3; ++j)
+      for (int t = 1; t < 5; ++t)
+        EXPECT_GT(curl[t][fi][j], curl[t - 1][fi][j] + 1.0)
+            << fingers[fi] << " joint " << j << " at tension " << tensions[t];
+  const double finger_max[3] = {90.0, 100.0, 80.0}, grasp[3] = {61.0, 60.0, 39.0};
+  for (int fi = 1; fi < kFingers; ++fi)
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_LE(curl[4][fi][j], finger_max[j]) << fingers[fi] << " joint " << j;
+      EXPECT_GE(curl[4][fi][j], grasp[j]) << fingers[fi] << " joint " << j;
+    }
+  EXPECT_LE(curl[4][0][1], 55.0);  // thumb MCP
+  EXPECT_LE(curl[4][0][2], 80.0);  // thumb IP
 }
 
 }  // namespace

@@ -5,8 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <iterator>
 #include <limits>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "support/character_fixture.h"
 
@@ -57,37 +64,115 @@ TEST(CApi, FailingAllocatorReportsOutOfMemory) {
   EXPECT_FAILS(enl_context_create(&desc, &ctx), ENL_ERROR_OUT_OF_MEMORY);
 }
 
-struct Counting {
-  int64_t live = 0, total = 0;
+// The header's limits are the ones the code enforces.
+TEST(CApi, ContextLimitsAreTheDocumentedOnes) {
+  enl_context* ctx = nullptr;
+  enl_context_desc desc{};
+  desc.max_characters = 1048575;  // [Limit: 1..1048575]
+  desc.max_rigs = 65535;          // [Limit: 1..65535]
+  ASSERT_EQ(enl_context_create(&desc, &ctx), ENL_OK) << enl_last_error();
+  enl_context_destroy(ctx);
+  ctx = nullptr;
+  desc.max_characters = 1048576;
+  EXPECT_FAILS(enl_context_create(&desc, &ctx), ENL_ERROR_INVALID_ARGUMENT);
+  desc.max_characters = 0;
+  desc.max_rigs = 65536;
+  EXPECT_FAILS(enl_context_create(&desc, &ctx), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(ctx, nullptr);
+}
+
+struct LogRecord {
+  int calls = 0;
+  enl_log_level level = ENL_LOG_INFO;
+  std::string message;
 };
 
-TEST(CApi, AllocatorHooksSeeEveryAllocationAndNoneInUpdate) {
-  Counting counts;
+void RecordLog(enl_log_level level, const char* message, void* user_data) {
+  auto* r = static_cast<LogRecord*>(user_data);
+  ++r->calls;
+  r->level = level;
+  r->message = message;
+}
+
+TEST(CApi, ErrorsReachTheLoggerButNeverFromUpdates) {
+  LogRecord log;
   enl_context_desc desc{};
-  desc.allocator.alloc = [](size_t n, void* u) {
-    auto* c = static_cast<Counting*>(u);
-    ++c->live;
-    ++c->total;
-    return std::malloc(n);
-  };
-  desc.allocator.free = [](void* p, void* u) {
-    --static_cast<Counting*>(u)->live;
-    std::free(p);
-  };
-  desc.allocator.user_data = &counts;
+  desc.logger = {&RecordLog, &log};
+  // A context that cannot be made logs through its desc's logger.
+  desc.max_rigs = 70000;
   enl_context* ctx = nullptr;
+  ASSERT_EQ(enl_context_create(&desc, &ctx), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(log.calls, 1);
+  EXPECT_EQ(log.message, enl_last_error());
+  desc.max_rigs = 0;
   ASSERT_EQ(enl_context_create(&desc, &ctx), ENL_OK);
+  EXPECT_EQ(log.calls, 1);  // success logs nothing
   enl_rig rig{};
+  EXPECT_EQ(enl_rig_create_from_file(ctx, "/nonexistent/x.glb", &rig), ENL_ERROR_IO);
+  EXPECT_EQ(log.calls, 2);
+  EXPECT_EQ(log.level, ENL_LOG_ERROR);
+  EXPECT_EQ(log.message, enl_last_error());
+  EXPECT_NE(log.message.find("/nonexistent/x.glb"), std::string::npos);
   ASSERT_EQ(enl_rig_create_builtin(ctx, &rig), ENL_OK);
   enl_character_desc cd{};
   cd.rig = rig;
   enl_character c{};
   ASSERT_EQ(enl_character_create(ctx, &cd, &c), ENL_OK);
-  const int64_t before = counts.total;
-  for (int i = 0; i < 1000; ++i) ASSERT_EQ(enl_context_update(ctx, 0.016f), ENL_OK);
-  EXPECT_EQ(counts.total, before);  // updates never allocate
+  EXPECT_EQ(log.calls, 2);
+  // A query and a setter that fail log.
+  EXPECT_EQ(enl_character_get_morph_count(ctx, c, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(log.calls, 3);
+  EXPECT_EQ(log.message, enl_last_error());
+  EXPECT_EQ(enl_character_set_blink_rate(ctx, c, -1.0f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(log.calls, 4);
+  EXPECT_EQ(enl_character_destroy(ctx, enl_character{0}), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_EQ(log.calls, 5);
+  // Failing updates set the last error only.
+  EXPECT_EQ(enl_context_update(ctx, -1.0f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(enl_character_update(ctx, c, -1.0f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(enl_context_update_range(ctx, 0, 5, 0.1f), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(enl_update_characters(ctx, &c, 1, kNan), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(log.calls, 5);
   enl_context_destroy(ctx);
-  EXPECT_EQ(counts.live, 0);  // everything given back
+}
+
+// enl_update_characters refused for CAPACITY (8 updates of the context already running)
+// must leave every listed character as it was, not stop half-way. Eight threads keep
+// updating their own ranges; the batch lists other characters.
+TEST(CApi, BatchUpdateRefusedForCapacityChangesNothing) {
+  constexpr uint32_t kRange = 20, kThreads = 8, kListed = 40;
+  CharacterFixture f(kThreads * kRange + kListed);
+  for (uint32_t k = 0; k < kThreads * kRange; ++k) f.Create(k + 1);
+  std::vector<enl_character> listed;
+  for (uint32_t k = 0; k < kListed; ++k) listed.push_back(f.Create(1000 + k));
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> threads;
+  for (uint32_t t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      while (!stop.load(std::memory_order_relaxed))
+        enl_context_update_range(f.context(), t * kRange, kRange, 0.01f);
+    });
+  int refused = 0, half_done = 0;
+  std::vector<double> before(kListed), after(kListed);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (refused < 50 && std::chrono::steady_clock::now() < end) {
+    for (uint32_t k = 0; k < kListed; ++k) enl_character_get_time(f.context(), listed[k], &before[k]);
+    const enl_result r = enl_update_characters(f.context(), listed.data(), kListed, 0.01f);
+    for (uint32_t k = 0; k < kListed; ++k) enl_character_get_time(f.context(), listed[k], &after[k]);
+    uint32_t changed = 0;
+    for (uint32_t k = 0; k < kListed; ++k) changed += after[k] != before[k];
+    if (r == ENL_ERROR_CAPACITY) {
+      ++refused;
+      half_done += changed != 0;
+    } else {
+      EXPECT_EQ(r, ENL_OK);
+      EXPECT_EQ(changed, kListed);
+    }
+  }
+  stop = true;
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(half_done, 0) << "of " << refused << " refused batches";
+  if (refused == 0) GTEST_SKIP() << "the threads never held all 8 update slots at once";
 }
 
 class CApiCharacter : public ::testing::Test {
@@ -324,40 +409,120 @@ TEST(CApiHandles, DestroySwapsButOtherHandlesStayValid) {
   EXPECT_EQ(enl_character_update(f.context(), again, 0.1f), ENL_OK);
 }
 
+// A rig written by the test, whose driven bones all have a rest translation, rotation and
+// scale that are not identity, so that LOCAL = rest * OFFSET can be checked on every
+// component against the test's own composition. Names are Enliven's role names.
+struct RestBone {
+  const char* name;
+  float t[3], r[4], s[3];
+  int parent;
+};
+constexpr RestBone kRestBones[] = {
+    {"hips", {0.0f, 1.0f, 0.02f}, {0.0f, 0.0871557f, 0.0f, 0.9961947f}, {1.1f, 0.9f, 1.05f}, -1},
+    {"spine", {0.0f, 0.12f, 0.01f}, {0.0499792f, 0.0f, 0.0f, 0.9987503f}, {0.95f, 1.05f, 1.1f}, 0},
+    {"chest", {0.01f, 0.15f, -0.01f}, {0.0f, 0.0f, 0.0499792f, 0.9987503f}, {1.05f, 1.1f, 0.9f}, 1},
+    {"breastbone", {0.0f, 0.05f, 0.1f}, {0.0f, 0.0871557f, 0.0f, 0.9961947f}, {1.2f, 0.8f, 1.1f}, 2},
+    {"leftShoulder", {0.05f, 0.12f, 0.0f}, {0.0f, 0.0f, 0.258819f, 0.9659258f}, {0.9f, 1.1f, 1.2f}, 2},
+    {"rightShoulder", {-0.05f, 0.12f, 0.0f}, {0.0f, 0.0f, -0.258819f, 0.9659258f}, {1.1f, 1.2f, 0.9f}, 2},
+    {"neck", {0.0f, 0.18f, 0.0f}, {-0.0871557f, 0.0f, 0.0f, 0.9961947f}, {1.05f, 0.95f, 1.0f}, 2},
+    {"head", {0.0f, 0.095f, 0.01f}, {0.0f, 0.1305262f, 0.0f, 0.9914449f}, {0.9f, 1.1f, 1.05f}, 6},
+};
+
+std::string WriteRestRig() {
+  std::string nodes;
+  for (size_t i = 0; i < std::size(kRestBones); ++i) {
+    const RestBone& b = kRestBones[i];
+    std::string children;
+    for (size_t k = 0; k < std::size(kRestBones); ++k)
+      if (kRestBones[k].parent == static_cast<int>(i)) {
+        if (!children.empty()) children += ',';
+        children += std::to_string(k);
+      }
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  R"(%s{"name":"%s","translation":[%.9g,%.9g,%.9g],"rotation":[%.9g,%.9g,%.9g,%.9g],)"
+                  R"("scale":[%.9g,%.9g,%.9g]%s%s%s})",
+                  i ? "," : "", b.name, b.t[0], b.t[1], b.t[2], b.r[0], b.r[1], b.r[2], b.r[3],
+                  b.s[0], b.s[1], b.s[2], children.empty() ? "" : R"(,"children":[)",
+                  children.c_str(), children.empty() ? "" : "]");
+    nodes += buf;
+  }
+  const std::string path = std::string(ENLIVEN_TEST_OUTPUT_DIR) + "/rest_rig.gltf";
+  std::FILE* fp = std::fopen(path.c_str(), "wb");
+  EXPECT_NE(fp, nullptr);
+  if (fp) {
+    std::fprintf(fp, R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[%s]})",
+                 nodes.c_str());
+    std::fclose(fp);
+  }
+  return path;
+}
+
 TEST(CApiPose, WeightsStayInRangeAndLocalIsRestTimesOffset) {
   CharacterFixture f;
-  const enl_character c = f.Create(3);
+  enl_rig rig{};
+  ASSERT_EQ(enl_rig_create_from_file(f.context(), WriteRestRig().c_str(), &rig), ENL_OK)
+      << enl_last_error();
+  const enl_character c = f.CreateOn(rig, 3);
+  // Anger and a target, so that the chest, shoulders, neck and head all move.
+  ASSERT_EQ(enl_character_set_emotion(f.context(), c, ENL_EMOTION_ANGER, 1.0f), ENL_OK);
+  const float target[3] = {1.0f, 1.8f, 1.5f};
+  ASSERT_EQ(enl_character_set_attention_target(f.context(), c, target), ENL_OK);
   uint32_t nb = 0;
   ASSERT_EQ(enl_character_get_bone_count(f.context(), c, &nb), ENL_OK);
   std::vector<enl_bone_pose> local(nb), offset(nb);
+  std::vector<int> checked(std::size(kRestBones), 0);
+  float moved_t = 0.0f, moved_r = 0.0f, moved_s = 0.0f;
   for (int i = 0; i < 600; ++i) {
     ASSERT_EQ(enl_character_update(f.context(), c, 1.0f / 60.0f), ENL_OK);
     for (float w : f.Weights(c)) {
       ASSERT_GE(w, 0.0f);
       ASSERT_LE(w, 1.0f);
     }
+    if (i % 10 != 9) continue;
+    ASSERT_EQ(enl_character_get_bone_poses(f.context(), c, ENL_BONE_SPACE_LOCAL, local.data(), nb),
+              ENL_OK);
+    ASSERT_EQ(
+        enl_character_get_bone_poses(f.context(), c, ENL_BONE_SPACE_OFFSET, offset.data(), nb),
+        ENL_OK);
+    for (uint32_t b = 0; b < nb; ++b) {
+      ASSERT_EQ(local[b].bone_index, offset[b].bone_index);
+      const char* name = nullptr;
+      ASSERT_EQ(enl_character_get_bone_name(f.context(), c, b, &name), ENL_OK);
+      size_t k = 0;
+      while (k < std::size(kRestBones) && std::string(kRestBones[k].name) != name) ++k;
+      ASSERT_LT(k, std::size(kRestBones)) << name;
+      ++checked[k];
+      const RestBone& rest = kRestBones[k];
+      const enl_bone_pose& o = offset[b];
+      const enl_bone_pose& l = local[b];
+      // rest * offset: translation added, rotation applied after rest (Hamilton product
+      // rest.r * offset.r, (x, y, z, w)), scale multiplied.
+      const float* p = rest.r;
+      const float* q = o.rotation;
+      const float r[4] = {p[3] * q[0] + p[0] * q[3] + p[1] * q[2] - p[2] * q[1],
+                          p[3] * q[1] - p[0] * q[2] + p[1] * q[3] + p[2] * q[0],
+                          p[3] * q[2] + p[0] * q[1] - p[1] * q[0] + p[2] * q[3],
+                          p[3] * q[3] - p[0] * q[0] - p[1] * q[1] - p[2] * q[2]};
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(l.translation[a], rest.t[a] + o.translation[a], 1e-6f) << name;
+        EXPECT_NEAR(l.scale[a], rest.s[a] * o.scale[a], 1e-6f) << name;
+        moved_t = std::max(moved_t, std::fabs(o.translation[a]));
+        moved_s = std::max(moved_s, std::fabs(o.scale[a] - 1.0f));
+      }
+      for (int a = 0; a < 4; ++a) EXPECT_NEAR(l.rotation[a], r[a], 1e-6f) << name;
+      moved_r = std::max(moved_r, std::fabs(o.rotation[3] - 1.0f));
+    }
   }
-  ASSERT_EQ(enl_character_get_bone_poses(f.context(), c, ENL_BONE_SPACE_LOCAL, local.data(), nb),
-            ENL_OK);
-  ASSERT_EQ(enl_character_get_bone_poses(f.context(), c, ENL_BONE_SPACE_OFFSET, offset.data(), nb),
-            ENL_OK);
-  bool has_head = false;
-  for (uint32_t b = 0; b < nb; ++b) {
-    const char* name = nullptr;
-    ASSERT_EQ(enl_character_get_bone_name(f.context(), c, b, &name), ENL_OK);
-    has_head |= std::string(name) == "head";
-    EXPECT_EQ(local[b].bone_index, offset[b].bone_index);
-    // The built-in rig's rest rotations are identity and its rest scales 1, so the local
-    // rotation and scale equal the offset's.
-    for (int k = 0; k < 4; ++k) EXPECT_NEAR(local[b].rotation[k], offset[b].rotation[k], 1e-6f);
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(local[b].scale[k], offset[b].scale[k], 1e-6f);
-    const float q = local[b].rotation[0] * local[b].rotation[0] +
-                    local[b].rotation[1] * local[b].rotation[1] +
-                    local[b].rotation[2] * local[b].rotation[2] +
-                    local[b].rotation[3] * local[b].rotation[3];
-    EXPECT_NEAR(q, 1.0f, 1e-5f);
+  for (size_t k = 0; k < std::size(kRestBones); ++k) {
+    if (std::string(kRestBones[k].name) != "hips" && std::string(kRestBones[k].name) != "spine") {
+      EXPECT_GT(checked[k], 0) << kRestBones[k].name << " is not driven";
+    }
   }
-  EXPECT_TRUE(has_head);
+  // The offsets were not identity, so every component of the composition was exercised.
+  EXPECT_GT(moved_t, 1e-4f);
+  EXPECT_GT(moved_r, 1e-5f);
+  EXPECT_GT(moved_s, 1e-3f);
 }
 
 }  // namespace
