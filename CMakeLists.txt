@@ -32,6 +32,20 @@ find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
 add_library(pcg_cpp INTERFACE)
 target_include_directories(pcg_cpp SYSTEM INTERFACE ${PCG_INCLUDE_DIR})
 
+# Sanitizer builds (scripts/sanitize.sh, `make sanitize`): "address,undefined" or "thread",
+# applied to every target so that the libraries, tests and demo are instrumented alike. Any
+# report stops the program (-fno-sanitize-recover=all), so ctest sees it as a failure.
+set(ENLIVEN_SANITIZE "" CACHE STRING
+    "Sanitizers for every target: empty, address,undefined or thread (GCC/Clang)")
+if(ENLIVEN_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    message(FATAL_ERROR "ENLIVEN_SANITIZE needs GCC or Clang")
+  endif()
+  add_compile_options(-fsanitize=${ENLIVEN_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${ENLIVEN_SANITIZE})
+endif()
+
 add_library(enliven_warnings INTERFACE)
 target_compile_options(enliven_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
