@@ -3,12 +3,14 @@
 # The two commands of the README. Each installs what is missing, configures and builds.
 #   make demo   run the demo on the built-in character (writes build/demo/)
 #   make test   build everything and run every test
+#   make sanitize  every test under ASan+UBSan (build-asan/), the threaded ones under TSan
+#                  (build-tsan/); scripts/sanitize.sh, docs/testing.md
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 # Third-party test models beside the project (shared/assets); tests skip without them.
 ASSETS_DIR ?= $(abspath $(wildcard ../shared/assets))
 
-.PHONY: demo test build-demo build-test bench clean
+.PHONY: demo test build-demo build-test bench sanitize clean
 
 demo: build-demo
 	$(BUILD_DIR)/demos/enliven_demo --out-dir $(BUILD_DIR)/demo
@@ -30,5 +32,8 @@ build-test:
 	  -DENLIVEN_BUILD_BENCHMARKS=ON -DENLIVEN_ASSETS_DIR="$(ASSETS_DIR)"
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
+sanitize:
+	BUILD_DIR=$(BUILD_DIR) JOBS=$(JOBS) ENLIVEN_ASSETS_DIR="$(ASSETS_DIR)" scripts/sanitize.sh
+
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) build-asan build-tsan
