@@ -75,9 +75,24 @@ tsan_build() {
     cmake --build "$tsan_dir" -j "$jobs" --target animation_tests bridge_tests
 }
 
+# GltfIoBadInput.OutOfMemoryIsItsOwnKind caps a child's address space so that the importer's
+# 900 MiB allocation fails and must come back as kOutOfMemory. ASan aborts on a failed malloc
+# by default; that one test runs with allocator_may_return_null=1, so the malloc returns null
+# and the tests' operator new (tests/support/allocation_counter.h) throws std::bad_alloc as
+# an unsanitized build does. Every other test keeps the default.
+oom_test='GltfIoBadInput\.OutOfMemoryIsItsOwnKind'
+asan_run() {
+  local rc=0
+  ctest --test-dir "$asan_dir" --output-on-failure -j "$jobs" --timeout 900 -E "$oom_test" || rc=1
+  ASAN_OPTIONS="$ASAN_OPTIONS:allocator_may_return_null=1" \
+    ctest --test-dir "$asan_dir" --output-on-failure --timeout 900 -R "$oom_test" \
+    --no-tests=error || rc=1
+  return $rc
+}
+
 asan() {
   stage "asan build" asan_build || return 0
-  stage "asan run" ctest --test-dir "$asan_dir" --output-on-failure -j "$jobs" --timeout 900 || true
+  stage "asan run" asan_run || true
 }
 
 tsan() {
