@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
 // Recording a character's poses and baking them to an animated .glb.
+#include <memory>
 #include <new>
 #include <string>
 
@@ -30,13 +31,15 @@ enl_result enl_recorder_create(enl_context* context, enl_character character,
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
     ENL_TRY(CheckPointer(out_recorder, "out_recorder", fn));
     try {
-      auto* r = new enl_recorder;
+      // Owned until it is handed out: copying the bone list may throw (LeakSanitizer found
+      // the recorder leaked by CApiFailure.RecordingSurvivesEveryAllocationFailure).
+      auto r = std::make_unique<enl_recorder>();
       r->context = context;
       r->character = character;
       r->rig = context->characters.pose(i).rig;
       r->recording.morph_count = context->characters.pose(i).morph_count();
       r->recording.bones = r->rig->driven_bones;
-      *out_recorder = r;
+      *out_recorder = r.release();
     } catch (const std::bad_alloc&) {
       return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
     }
