@@ -5,6 +5,8 @@
 #   make test   build everything and run every test
 #   make fuzz   build the libFuzzer targets (Clang) in build-fuzz/ and run each for
 #               FUZZ_SECONDS (default 60) on its corpus
+#   make sanitize  every test under ASan+UBSan (build-asan/), the threaded ones under TSan
+#                  (build-tsan/); scripts/sanitize.sh, docs/testing.md
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 # Third-party test models beside the project (shared/assets); tests skip without them.
@@ -13,7 +15,7 @@ ASSETS_DIR ?= $(abspath $(wildcard ../shared/assets))
 FUZZ_BUILD_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
 
-.PHONY: demo test build-demo build-test bench fuzz clean
+.PHONY: demo test build-demo build-test bench fuzz sanitize clean
 
 demo: build-demo
 	$(BUILD_DIR)/demos/enliven_demo --out-dir $(BUILD_DIR)/demo
@@ -39,5 +41,8 @@ fuzz:
 	BUILD_DIR=$(FUZZ_BUILD_DIR) FUZZ_SECONDS=$(FUZZ_SECONDS) ASSETS_DIR="$(ASSETS_DIR)" \
 	  JOBS=$(JOBS) scripts/fuzz-smoke.sh
 
+sanitize:
+	BUILD_DIR=$(BUILD_DIR) JOBS=$(JOBS) ENLIVEN_ASSETS_DIR="$(ASSETS_DIR)" scripts/sanitize.sh
+
 clean:
-	rm -rf $(BUILD_DIR) $(FUZZ_BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(FUZZ_BUILD_DIR) build-asan build-tsan
