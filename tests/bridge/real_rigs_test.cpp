@@ -27,6 +27,7 @@
 
 #include "enliven/enliven.h"
 #include "support/assets.h"
+#include "support/character_fixture.h"
 #include "support/model_fk.h"
 #include "support/model_variants.h"
 
@@ -168,19 +169,7 @@ class RealRig : public testing::TestWithParam<Case> {
     }
     return -1;
   }
-  float Weight(enl_character c, const char* morph) const {
-    uint32_t n = 0;
-    enl_character_get_morph_count(context_, c, &n);
-    std::vector<float> w(n);
-    enl_character_get_morph_weights(context_, c, w.data(), n);
-    for (uint32_t i = 0; i < n; ++i) {
-      const char* s = nullptr;
-      enl_character_get_morph_name(context_, c, i, &s);
-      if (std::strcmp(s, morph) == 0) return w[i];
-    }
-    ADD_FAILURE() << "no morph " << morph;
-    return -1.0f;
-  }
+  float Weight(enl_character c, const char* morph) const { return MorphWeight(context_, c, morph); }
   void Report(const std::string& what) const {
     std::printf("[real rig] %s %s: %s\n", GetParam().model->label, VariantName(GetParam().variant),
                 what.c_str());

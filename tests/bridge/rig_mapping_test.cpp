@@ -14,6 +14,7 @@
 #include "face_retarget.h"
 #include "rig_mapping.h"
 #include "support/assets.h"
+#include "support/character_fixture.h"
 
 namespace enliven::test {
 namespace {
@@ -47,19 +48,7 @@ class MappedRig {
     return c;
   }
 
-  float Weight(enl_character c, const char* morph) const {
-    uint32_t n = 0;
-    enl_character_get_morph_count(context_, c, &n);
-    std::vector<float> w(n);
-    enl_character_get_morph_weights(context_, c, w.data(), n);
-    for (uint32_t i = 0; i < n; ++i) {
-      const char* name = nullptr;
-      enl_character_get_morph_name(context_, c, i, &name);
-      if (std::strcmp(name, morph) == 0) return w[i];
-    }
-    ADD_FAILURE() << "no morph " << morph;
-    return -1.0f;
-  }
+  float Weight(enl_character c, const char* morph) const { return MorphWeight(context_, c, morph); }
 
   /// The report entry of `kind` for `channel`, or an entry with kind -1.
   enl_binding_entry Entry(int32_t kind, const std::string& channel) const {

@@ -21,6 +21,22 @@ E BadEnum(int value) {
   return static_cast<E>(value);
 }
 
+/// A character's weight of the morph target `morph` (the rig's own spelling), read
+/// through the C API as a game would; fails the test when the rig has no such target.
+inline float MorphWeight(const enl_context* context, enl_character c, const char* morph) {
+  uint32_t n = 0;
+  enl_character_get_morph_count(context, c, &n);
+  std::vector<float> w(n);
+  enl_character_get_morph_weights(context, c, w.data(), n);
+  for (uint32_t i = 0; i < n; ++i) {
+    const char* name = nullptr;
+    enl_character_get_morph_name(context, c, i, &name);
+    if (name && std::strcmp(name, morph) == 0) return w[i];
+  }
+  ADD_FAILURE() << "no morph " << morph;
+  return -1.0f;
+}
+
 class CharacterFixture {
  public:
   explicit CharacterFixture(uint32_t max_characters = 1024) {
