@@ -20,9 +20,12 @@ if(ENLIVEN_SHARED)
   set_target_properties(enliven PROPERTIES CXX_VISIBILITY_PRESET hidden)
 endif()
 
-# The `enliven` command line (CLI11), over the public C API only.
+# The `enliven` command line (CLI11) and its scenario library, over the public C API only.
+if(ENLIVEN_BUILD_TOOLS OR ENLIVEN_BUILD_TESTS)
+  add_subdirectory(scenario)
+endif()
 if(ENLIVEN_BUILD_TOOLS)
   add_executable(enliven_cli tools/enliven_tool.cpp)
   set_target_properties(enliven_cli PROPERTIES OUTPUT_NAME enliven)
-  target_link_libraries(enliven_cli PRIVATE enliven CLI11::CLI11 enliven_warnings)
+  target_link_libraries(enliven_cli PRIVATE enliven enliven_scenario CLI11::CLI11 enliven_warnings)
 endif()

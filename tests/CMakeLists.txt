@@ -84,7 +84,9 @@ enliven_test_binary(mood_tests mood enliven_mood)
 enliven_test_binary(bridge_tests bridge enliven)
 # Jobs of the character runtime tested on their own (the face retarget's VRM rules).
 target_include_directories(bridge_tests PRIVATE ${PROJECT_SOURCE_DIR}/bridge/src)
-foreach(_t animation_tests bridge_tests)
+# The scenario library: its parser, measures on synthetic and real runs, CSV and plots.
+enliven_test_binary(scenario_tests scenario enliven_scenario)
+foreach(_t animation_tests bridge_tests scenario_tests)
   if(TARGET ${_t})
     target_link_libraries(${_t} PRIVATE enliven_test_support)
   endif()

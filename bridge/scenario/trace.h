@@ -1,0 +1,81 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// What a scenario run records of each character, frame by frame: only what the public C API
+// returns (weights, bone poses, the gaze origin) plus what the scenario itself told the
+// character (its AI state, its target, where it stands). Measures (measures.h) are computed
+// from this and nothing else, so a measured blink is a blink an engine would have rendered.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "enliven/enliven.h"
+
+namespace enliven::scenario {
+
+/// One bone of the rig as the C API describes it (enl_rig_get_bone).
+struct RigBone {
+  std::string name;
+  std::string role;          ///< Enliven's role ("head", "leftEye", ...) or "".
+  int32_t parent = -1;       ///< Rig index of the parent; parents come before children.
+  int32_t driven_index = -1; ///< Slot in the character's pose, or -1 when not driven.
+  float translation[3] = {0, 0, 0};  ///< Rest local transform.
+  float rotation[4] = {0, 0, 0, 1};
+  float scale[3] = {1, 1, 1};
+};
+
+/// A character's rig as the C API describes it.
+struct RigInfo {
+  std::vector<std::string> morph_names;  ///< In weight order.
+  std::vector<RigBone> bones;            ///< In rig order.
+  std::vector<int32_t> driven;           ///< Rig bone index of each pose slot.
+  float forward[3] = {0, 0, 1};          ///< The character's facing in model space.
+  float up[3] = {0, 1, 0};
+  /// Rig index of the bone bound to `role`, or -1.
+  int32_t FindRole(const std::string& role) const;
+  /// Index of morph `name` in the weights, or -1.
+  int32_t FindMorph(const std::string& name) const;
+};
+
+/// Reads the rig of `character` (made on `rig`) through the C API. False with `*error`.
+bool ReadRigInfo(const enl_context* context, enl_rig rig, enl_character character,
+                 RigInfo* out, std::string* error);
+
+/// What the scenario had told the character at a frame (inputs, for plots and invariants).
+struct FrameInputs {
+  float fatigue = 0, pain = 0, pleasure = 0, arousal = 0, dominance = 0;
+  float emotion[ENL_EMOTION_COUNT] = {};
+  int32_t conversation = ENL_CONVERSATION_IDLE;
+  bool has_target = false;
+  float target[3] = {0, 0, 0};  ///< World space, when has_target.
+};
+
+/// One frame of one character.
+struct Frame {
+  double time = 0;   ///< enl_character_get_time after the update.
+  float dt = 0;      ///< The dt of the update that produced it (0 for the first frame).
+  std::vector<float> weights;         ///< enl_character_get_morph_weights.
+  std::vector<enl_bone_pose> bones;   ///< enl_character_get_bone_poses, ENL_BONE_SPACE_LOCAL.
+  enl_gaze_state gaze{};              ///< enl_character_get_gaze (origin, saccade flag...).
+  float world[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};  ///< Root to world.
+  FrameInputs inputs;
+};
+
+/// Everything recorded of one character.
+struct CharacterTrace {
+  std::string id;
+  RigInfo rig;
+  enl_gaze_desc gaze_desc = ENL_GAZE_DESC_DEFAULT;  ///< The context's limits and speeds.
+  std::vector<Frame> frames;  ///< frames[0] is the pose before the first update.
+};
+
+/// A run: every character's trace.
+struct Trace {
+  std::vector<CharacterTrace> characters;
+  /// The trace of character `id`, or null.
+  const CharacterTrace* Find(const std::string& id) const;
+};
+
+}  // namespace enliven::scenario
