@@ -1,0 +1,107 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+// `enliven bake`: a short idle (optionally with emotions and a look to one side) written
+// back onto the model as an animation.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "tool_common.h"
+
+namespace enliven::tool {
+namespace {
+
+struct BakeOptions {
+  std::string out = "enliven_bake.glb";
+  float seconds = 10.0f;
+  float fps = 30.0f;
+  uint64_t seed = 1;
+  std::vector<std::string> emotions;  // NAME or NAME=INTENSITY
+  float look_yaw_deg = 0.0f;          // a target this far to the character's left
+  bool look = false;
+};
+
+int Bake(const RigOptions& o, const BakeOptions& b) {
+  enl_context* context = nullptr;
+  enl_rig rig{};
+  if (!OpenRig(o, &context, &rig)) return 1;
+  enl_character npc{};
+  enl_character_desc desc{};
+  desc.rig = rig;
+  desc.seed = b.seed;
+  auto fail = [&](const char* what) {
+    std::fprintf(stderr, "enliven: %s: %s\n", what, enl_last_error());
+    enl_context_destroy(context);
+    return 1;
+  };
+  if (enl_character_create(context, &desc, &npc) != ENL_OK) return fail("character");
+  for (const std::string& e : b.emotions) {
+    const size_t eq = e.find('=');
+    const std::string name = e.substr(0, eq);
+    float v = 1.0f;
+    if (eq != std::string::npos) {
+      char* end = nullptr;
+      const std::string value = e.substr(eq + 1);
+      v = std::strtof(value.c_str(), &end);
+      if (value.empty() || *end != '\0') {
+        std::fprintf(stderr, "enliven: --emotion %s: '%s' is not a number\n", e.c_str(), value.c_str());
+        enl_context_destroy(context);
+        return 1;
+      }
+    }
+    if (enl_character_set_emotion_by_name(context, npc, name.c_str(), v) != ENL_OK)
+      return fail("emotion");
+  }
+  if (b.look) {
+    // 2 m away at eye height (the rig's facing: the gaze solves in its own frame).
+    enl_rig_info info{};
+    enl_rig_get_info(context, rig, &info);
+    const float yaw = b.look_yaw_deg * 3.14159265f / 180.0f;
+    const float left[3] = {info.up[1] * info.forward[2] - info.up[2] * info.forward[1],
+                           info.up[2] * info.forward[0] - info.up[0] * info.forward[2],
+                           info.up[0] * info.forward[1] - info.up[1] * info.forward[0]};
+    float target[3];
+    for (int k = 0; k < 3; ++k)
+      target[k] = 2.0f * (std::cos(yaw) * info.forward[k] + std::sin(yaw) * left[k]) + 1.5f * info.up[k];
+    if (enl_character_set_attention_target(context, npc, target) != ENL_OK) return fail("target");
+  }
+  enl_recorder* recorder = nullptr;
+  if (enl_recorder_create(context, npc, &recorder) != ENL_OK) return fail("recorder");
+  const int frames = static_cast<int>(std::lround(b.seconds * b.fps));
+  for (int f = 0; f <= frames; ++f) {
+    if (f > 0) enl_context_update(context, 1.0f / b.fps);
+    enl_recorder_capture(recorder);
+  }
+  const enl_result r = enl_recorder_write_glb(recorder, b.out.c_str());
+  enl_recorder_destroy(recorder);
+  if (r != ENL_OK) return fail("bake");
+  std::printf("wrote %s: %d frames at %g fps\n", b.out.c_str(), frames + 1, static_cast<double>(b.fps));
+  enl_context_destroy(context);
+  return 0;
+}
+
+}  // namespace
+
+Command AddBakeCommand(CLI::App& app) {
+  auto rig = std::make_shared<RigOptions>();
+  auto bake = std::make_shared<BakeOptions>();
+  CLI::App* b = app.add_subcommand("bake", "Run an idle on the model and write it back as an animation");
+  b->add_option("model", rig->model, "The .gltf, .glb or .vrm file ('builtin' for the built-in character)")
+      ->required();
+  b->add_option("--mapping", rig->mapping, "A mapping file");
+  b->add_option("-o,--out", bake->out, "The .glb to write")->capture_default_str();
+  b->add_option("--seconds", bake->seconds, "Simulated seconds")->check(CLI::Range(0.1f, 3600.0f))->capture_default_str();
+  b->add_option("--fps", bake->fps, "Frames per second of the bake")->check(CLI::Range(1.0f, 240.0f))->capture_default_str();
+  b->add_option("--seed", bake->seed, "The character's seed (non-zero)")->check(CLI::Range(1ull, ~0ull));
+  b->add_option("--emotion", bake->emotions, "An emotion to show, NAME or NAME=INTENSITY (joy, anger, ...)");
+  b->add_option("--look", bake->look_yaw_deg, "Look at a point this many degrees to the character's left")
+      ->check(CLI::Range(-180.0f, 180.0f))
+      ->each([bake](const std::string&) { bake->look = true; });
+  return {b, [rig, bake] { return Bake(*rig, *bake); }};
+}
+
+}  // namespace enliven::tool
