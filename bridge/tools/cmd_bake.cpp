@@ -1,10 +1,11 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
-// `enliven bake`: a short idle (optionally with emotions and a look to one side) written
-// back onto the model as an animation.
+// `enliven bake`: a short idle (optionally with emotions and a look to one side), or a
+// scenario's characters, written back onto their models as animations.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,7 +24,72 @@ struct BakeOptions {
   std::vector<std::string> emotions;  // NAME or NAME=INTENSITY
   float look_yaw_deg = 0.0f;          // a target this far to the character's left
   bool look = false;
+  std::string scenario;  // bake this scenario's characters instead
+  std::string assets;
 };
+
+// OUT.glb for one character; OUT_ID.glb for each of several.
+std::string OutputFor(const std::string& out, const std::string& id, size_t count) {
+  if (count == 1) return out;
+  std::filesystem::path p(out);
+  const std::string stem = p.stem().string() + "_" + id + ".glb";
+  return (p.parent_path() / stem).string();
+}
+
+int BakeScenario(const BakeOptions& b) {
+  const std::string assets = AssetsDir(b.assets);
+  scenario::Scenario s;
+  if (!LoadScenario(b.scenario, assets, &s)) return 1;
+  if (s.needs_assets && assets.empty()) {
+    std::fprintf(stderr, "enliven: %s needs ${ENLIVEN_ASSETS} (give --assets or set ENLIVEN_ASSETS_DIR)\n",
+                 b.scenario.c_str());
+    return kExitSkipped;
+  }
+  // One recorder per character, made at the first frame (the rest pose) and fed every frame.
+  std::vector<enl_recorder*> recorders;
+  bool recording_failed = false;
+  scenario::RunOptions options;
+  options.on_frame = [&](enl_context* context, const std::vector<enl_character>& characters) {
+    if (recorders.empty()) {
+      for (enl_character c : characters) {
+        enl_recorder* r = nullptr;
+        if (enl_recorder_create(context, c, &r) != ENL_OK) recording_failed = true;
+        recorders.push_back(r);
+      }
+    }
+    for (enl_recorder* r : recorders)
+      if (r && enl_recorder_capture(r) != ENL_OK) recording_failed = true;
+  };
+  scenario::RunResult run;
+  int status = 0;
+  auto write_all = [&]() {
+    for (size_t i = 0; i < recorders.size(); ++i) {
+      if (!recorders[i]) continue;
+      const std::string out = OutputFor(b.out, s.characters[i].id, recorders.size());
+      if (enl_recorder_write_glb(recorders[i], out.c_str()) != ENL_OK) {
+        std::fprintf(stderr, "enliven: bake %s: %s\n", s.characters[i].id.c_str(), enl_last_error());
+        status = 1;
+      } else {
+        uint32_t n = 0;
+        enl_recorder_get_frame_count(recorders[i], &n);
+        std::printf("wrote %s: %s, %u frames\n", out.c_str(), s.characters[i].id.c_str(), n);
+      }
+    }
+  };
+  // Recorders are written and destroyed while the run's context is still alive.
+  options.on_finish = [&](enl_context*, const std::vector<enl_character>&) {
+    if (!recording_failed) write_all();
+    for (enl_recorder* r : recorders) enl_recorder_destroy(r);
+    recorders.clear();
+  };
+  const bool ok = RunWithProgress(s, options, &run);
+  if (!ok) return 1;
+  if (recording_failed) {
+    std::fprintf(stderr, "enliven: recording: %s\n", enl_last_error());
+    return 1;
+  }
+  return status;
+}
 
 int Bake(const RigOptions& o, const BakeOptions& b) {
   enl_context* context = nullptr;
@@ -90,8 +156,11 @@ Command AddBakeCommand(CLI::App& app) {
   auto rig = std::make_shared<RigOptions>();
   auto bake = std::make_shared<BakeOptions>();
   CLI::App* b = app.add_subcommand("bake", "Run an idle on the model and write it back as an animation");
-  b->add_option("model", rig->model, "The .gltf, .glb or .vrm file ('builtin' for the built-in character)")
-      ->required();
+  b->add_option("model", rig->model, "The .gltf, .glb or .vrm file ('builtin' for the built-in character)");
+  b->add_option("--scenario", bake->scenario,
+                "Bake this scenario's characters instead (one .glb each: OUT_ID.glb when several)")
+      ->check(CLI::ExistingFile);
+  b->add_option("--assets", bake->assets, "Folder that ${ENLIVEN_ASSETS} stands for (default: $ENLIVEN_ASSETS_DIR)");
   b->add_option("--mapping", rig->mapping, "A mapping file");
   b->add_option("-o,--out", bake->out, "The .glb to write")->capture_default_str();
   b->add_option("--seconds", bake->seconds, "Simulated seconds")->check(CLI::Range(0.1f, 3600.0f))->capture_default_str();
@@ -101,7 +170,20 @@ Command AddBakeCommand(CLI::App& app) {
   b->add_option("--look", bake->look_yaw_deg, "Look at a point this many degrees to the character's left")
       ->check(CLI::Range(-180.0f, 180.0f))
       ->each([bake](const std::string&) { bake->look = true; });
-  return {b, [rig, bake] { return Bake(*rig, *bake); }};
+  return {b, [rig, bake] {
+            if (!bake->scenario.empty()) {
+              if (!rig->model.empty()) {
+                std::fprintf(stderr, "enliven: bake: give a model or --scenario, not both\n");
+                return 1;
+              }
+              return BakeScenario(*bake);
+            }
+            if (rig->model.empty()) {
+              std::fprintf(stderr, "enliven: bake: give a model (or 'builtin') or --scenario\n");
+              return 1;
+            }
+            return Bake(*rig, *bake);
+          }};
 }
 
 }  // namespace enliven::tool

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       AddInspectCommand(app),
       AddBakeCommand(app),
+      AddScenarioCommand(app),
+      AddTraceCommand(app),
   };
   CLI11_PARSE(app, argc, argv);
   for (const Command& c : commands)

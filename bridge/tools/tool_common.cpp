@@ -2,7 +2,10 @@
 // SPDX-License-Identifier: MIT
 #include "tool_common.h"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 
 namespace enliven::tool {
 
@@ -23,6 +26,43 @@ bool OpenRig(const RigOptions& o, enl_context** context, enl_rig* rig) {
     return false;
   }
   return true;
+}
+
+std::string AssetsDir(const std::string& option) {
+  if (!option.empty()) return option;
+  const char* env = std::getenv("ENLIVEN_ASSETS_DIR");
+  return env ? env : "";
+}
+
+bool LoadScenario(const std::string& path, const std::string& assets_dir, scenario::Scenario* out) {
+  scenario::ParseOptions options;
+  options.assets_dir = assets_dir;
+  scenario::ScenarioError error;
+  if (!scenario::LoadScenarioFile(path, options, out, &error)) {
+    std::fprintf(stderr, "enliven: %s\n", scenario::FormatScenarioError(error).c_str());
+    return false;
+  }
+  return true;
+}
+
+bool RunWithProgress(const scenario::Scenario& s, scenario::RunOptions options,
+                     scenario::RunResult* out) {
+  // A bar only where a person watches, and only for runs that take a while to simulate.
+  const bool bar = isatty(STDERR_FILENO) && s.duration * static_cast<double>(s.characters.size()) >= 300.0;
+  if (bar) {
+    const std::string name = s.name;
+    options.progress = [name](double done) {
+      const int width = 30, filled = static_cast<int>(done * width);
+      std::fprintf(stderr, "\r%-24.24s [%.*s%*s] %3d%%", name.c_str(), filled,
+                   "##############################", width - filled, "", static_cast<int>(done * 100));
+      std::fflush(stderr);
+    };
+  }
+  std::string error;
+  const bool ok = scenario::RunScenario(s, options, out, &error);
+  if (bar) std::fprintf(stderr, "\r%*s\r", 64, "");
+  if (!ok) std::fprintf(stderr, "enliven: %s: %s\n", s.file.c_str(), error.c_str());
+  return ok;
 }
 
 }  // namespace enliven::tool

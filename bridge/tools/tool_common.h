@@ -7,6 +7,8 @@
 #include <string>
 
 #include "enliven/enliven.h"
+#include "runner.h"
+#include "scenario.h"
 
 namespace enliven::tool {
 
@@ -18,5 +20,22 @@ struct RigOptions {
 /// Creates a context and the rig of `o`; prints why and returns false on failure (nothing
 /// is left to destroy then).
 bool OpenRig(const RigOptions& o, enl_context** context, enl_rig* rig);
+
+/// Where scenarios find ${ENLIVEN_ASSETS}: --assets, else the environment variable
+/// ENLIVEN_ASSETS_DIR, else unknown (scenarios that need it are skipped).
+std::string AssetsDir(const std::string& option);
+
+/// Loads a scenario; prints the positioned error and returns false on failure.
+bool LoadScenario(const std::string& path, const std::string& assets_dir,
+                  scenario::Scenario* out);
+
+/// Runs a scenario with a progress bar on stderr when it is a terminal and the run is
+/// long; prints why and returns false on failure.
+bool RunWithProgress(const scenario::Scenario& s, scenario::RunOptions options,
+                     scenario::RunResult* out);
+
+/// Exit code for "skipped" (ctest's SKIP_RETURN_CODE): a scenario needs the assets folder
+/// and none was given.
+inline constexpr int kExitSkipped = 77;
 
 }  // namespace enliven::tool
