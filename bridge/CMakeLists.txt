@@ -21,7 +21,7 @@ if(ENLIVEN_SHARED)
 endif()
 
 # The `enliven` command line (CLI11) and its scenario library, over the public C API only.
-if(ENLIVEN_BUILD_TOOLS OR ENLIVEN_BUILD_TESTS)
+if(ENLIVEN_BUILD_TOOLS OR ENLIVEN_BUILD_TESTS OR ENLIVEN_FUZZ)
   add_subdirectory(scenario)
 endif()
 if(ENLIVEN_BUILD_TOOLS)

@@ -135,3 +135,34 @@ if(TARGET enliven_cli)
     endif()
   endif()
 endif()
+
+# The scenario suite (tests/scenarios, docs/scenarios.md): each file is one ctest test run
+# by the command line a game team uses. Scenarios on third-party models skip (exit 77) when
+# no assets folder is configured, and fail when it is given but a model is missing.
+if(TARGET enliven_cli)
+  file(GLOB _scenarios CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.json)
+  foreach(_file ${_scenarios})
+    get_filename_component(_name ${_file} NAME_WE)
+    add_test(NAME scenario.${_name} COMMAND enliven_cli scenario "${_file}" --assets "${ENLIVEN_ASSETS_DIR}")
+    set_tests_properties(scenario.${_name} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+  # The runner fails what fails: a scenario whose expectations cannot hold exits non-zero
+  # and says what it measured.
+  set(_impossible "${CMAKE_CURRENT_SOURCE_DIR}/scenario/data/impossible.json")
+  add_test(NAME cli.scenario_failure_exits_non_zero COMMAND enliven_cli scenario "${_impossible}")
+  set_tests_properties(cli.scenario_failure_exits_non_zero PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME cli.scenario_failure_says_what_it_measured COMMAND sh -c
+    "\"$<TARGET_FILE:enliven_cli>\" scenario \"${_impossible}\"; test $? -eq 1")
+  set_tests_properties(cli.scenario_failure_says_what_it_measured PROPERTIES
+    PASS_REGULAR_EXPRESSION "FAIL npc blinks_per_minute \\[0, end s\\]: [0-9.]+ \\(expected <= 1\\).*PASS npc no_nan.*1 passed, 2 failed")
+  add_test(NAME cli.scenario_bad_file_names_line_and_key COMMAND sh -c
+    "\"$<TARGET_FILE:enliven_cli>\" scenario \"${CMAKE_CURRENT_SOURCE_DIR}/scenario/data/bad_key.json\"; test $? -eq 1")
+  set_tests_properties(cli.scenario_bad_file_names_line_and_key PROPERTIES
+    PASS_REGULAR_EXPRESSION "bad_key.json:7:22: /timeline/0/emotion/joyy: unknown emotion")
+  add_test(NAME cli.trace_writes_csv COMMAND enliven_cli trace "${CMAKE_CURRENT_SOURCE_DIR}/scenarios/blink_request.json"
+    -o "${CMAKE_CURRENT_BINARY_DIR}/output/blink_request.csv" --columns "npc.eyelid_closure[left],npc.head_yaw_deg")
+  set_tests_properties(cli.trace_writes_csv PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*blink_request.csv: 1201 frames, 2 columns")
+  add_test(NAME cli.bake_scenario COMMAND enliven_cli bake --scenario "${CMAKE_CURRENT_SOURCE_DIR}/scenarios/two_npcs_talking.json"
+    -o "${CMAKE_CURRENT_BINARY_DIR}/output/talking.glb")
+  set_tests_properties(cli.bake_scenario PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*talking_a.glb: a, [0-9]+ frames.*talking_b.glb: b")
+endif()

@@ -89,6 +89,8 @@ class Runner {
     clock.Init();
     double now = 0;
     size_t next_event = 0;
+    // dt 0 evaluates the pose without advancing time: frame 0 then has where the eyes are.
+    if (enl_context_update(context_, 0.0f) != ENL_OK) return Fail(LastError("enl_context_update"));
     Capture(0.0f);
     const double end = s_.duration - 1e-9;
     int reported = -1;
@@ -242,6 +244,13 @@ class Runner {
         return call(enl_character_set_conversation_mode(context_, c, e.mode), "conversation");
       case K::kTarget:
         live.moving_target = nullptr;
+        if (e.relative_target) {
+          float p[3];
+          RelativeTarget(e, index, p);
+          live.inputs.has_target = true;
+          std::copy(p, p + 3, live.inputs.target);
+          return call(enl_character_set_attention_target(context_, c, p), "target");
+        }
         if (e.path.empty() && e.target_character.empty()) {
           live.inputs.has_target = true;
           std::copy(e.point.begin(), e.point.end(), live.inputs.target);
@@ -297,6 +306,33 @@ class Runner {
         return call(Place(live) ? ENL_OK : ENL_ERROR_INVALID_ARGUMENT, "place");
     }
     return true;
+  }
+
+  // `e.a` metres from the character's eyes (as the C API reported them last frame), `e.b`
+  // degrees to its left and `e.c` up, about its facing carried into the world.
+  void RelativeTarget(const Event& e, int32_t index, float out[3]) const {
+    const CharacterTrace& trace = out_->trace.characters[static_cast<size_t>(index)];
+    const Frame& last = trace.frames.back();
+    double f[3], u[3];
+    for (int r = 0; r < 3; ++r) {
+      f[r] = u[r] = 0;
+      for (int k = 0; k < 3; ++k) {
+        f[r] += last.world[k * 4 + r] * trace.rig.forward[k];
+        u[r] += last.world[k * 4 + r] * trace.rig.up[k];
+      }
+    }
+    auto normalize = [](double v[3]) {
+      const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      for (int k = 0; k < 3; ++k) v[k] /= n > 0 ? n : 1;
+    };
+    normalize(f);
+    normalize(u);
+    const double l[3] = {u[1] * f[2] - u[2] * f[1], u[2] * f[0] - u[0] * f[2], u[0] * f[1] - u[1] * f[0]};
+    const double yaw = e.b * kPi / 180.0, pitch = e.c * kPi / 180.0;
+    for (int k = 0; k < 3; ++k) {
+      const double d = std::cos(pitch) * (std::cos(yaw) * f[k] + std::sin(yaw) * l[k]) + std::sin(pitch) * u[k];
+      out[k] = static_cast<float>(last.gaze.origin[k] + e.a * d);
+    }
   }
 
   bool FeedBones(const Event& e, int32_t index, Live& live, std::string* message) {

@@ -96,6 +96,10 @@ struct Event {
   std::vector<PathPoint> path;    ///< Target path (linear between points, held after).
   bool loop = false;              ///< The path repeats.
   std::string target_character;   ///< Target onto another character's eyes.
+  /// A target placed from the character's own eyes and facing when the event happens:
+  /// `a` metres away, `b` degrees to its left, `c` degrees up.
+  bool relative_target = false;
+  float c = 0;
   std::vector<BoneInput> bones;
   int32_t space = ENL_BONE_SPACE_OFFSET;
   std::string profile;            ///< kProfile, kReloadProfile.

@@ -641,7 +641,8 @@ class Parser {
     e->kind = Event::Kind::kTarget;
     if (v.is_array()) return Floats(v, at, -1e6, 1e6, &e->point);
     if (!v.is_object())
-      return Fail(at, "target is [x, y, z], {\"path\": [[t, x, y, z], ...]}, {\"character\": id} or null");
+      return Fail(at, "target is [x, y, z], {\"path\": [[t, x, y, z], ...]}, {\"character\": id}, "
+                      "{\"distance\": m, \"yaw_deg\": deg, \"pitch_deg\": deg} or null");
     for (const auto& item : v.items()) {
       const std::string q = Child(at, item.key());
       if (item.key() == "character") {
@@ -660,9 +661,25 @@ class Parser {
       } else if (item.key() == "loop") {
         if (!item.value().is_boolean()) return Fail(q, "loop is true or false");
         e->loop = item.value().get<bool>();
+      } else if (item.key() == "distance") {
+        e->relative_target = true;
+        if (!Float(item.value(), q, 0.01, 1e6, &e->a)) return false;
+      } else if (item.key() == "yaw_deg") {
+        e->relative_target = true;
+        if (!Float(item.value(), q, -180.0, 180.0, &e->b)) return false;
+      } else if (item.key() == "pitch_deg") {
+        e->relative_target = true;
+        if (!Float(item.value(), q, -90.0, 90.0, &e->c)) return false;
       } else {
-        return Fail(q, "unknown key \"" + item.key() + "\"; a target has path, loop or character");
+        return Fail(q, "unknown key \"" + item.key() +
+                           "\"; a target has path and loop, character, or distance, yaw_deg and pitch_deg");
       }
+    }
+    if (e->relative_target) {
+      if (e->a <= 0) return Fail(at, "a target relative to the character needs \"distance\" (metres)");
+      if (!e->path.empty() || !e->target_character.empty() || e->loop)
+        return Fail(at, "a relative target (distance, yaw_deg, pitch_deg) takes no path or character");
+      return true;
     }
     if (e->path.empty() == e->target_character.empty())
       return Fail(at, "a moving target has either \"path\" or \"character\"");

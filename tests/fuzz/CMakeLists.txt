@@ -9,7 +9,7 @@
 add_library(enliven_fuzz_tinygltf OBJECT tinygltf_impl.cpp)
 target_link_libraries(enliven_fuzz_tinygltf PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 
-set(ENLIVEN_FUZZ_TARGETS fuzz_gltf fuzz_profile fuzz_mapping fuzz_expressions fuzz_api)
+set(ENLIVEN_FUZZ_TARGETS fuzz_gltf fuzz_profile fuzz_mapping fuzz_expressions fuzz_api fuzz_scenario)
 foreach(_t ${ENLIVEN_FUZZ_TARGETS})
   add_executable(${_t} ${_t}.cpp)
   # The harnesses reach the bridge's internal rig and mapping code (bridge/src).
@@ -18,6 +18,9 @@ foreach(_t ${ENLIVEN_FUZZ_TARGETS})
   target_compile_options(${_t} PRIVATE -fsanitize=fuzzer)
   target_link_options(${_t} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# Scenario files (bridge/scenario) are read by the command line and the scenario tests.
+target_link_libraries(fuzz_scenario PRIVATE enliven_scenario)
 
 add_executable(enliven_fuzz_make_seeds make_seeds.cpp)
 target_link_libraries(enliven_fuzz_make_seeds PRIVATE enliven enliven_warnings nlohmann_json::nlohmann_json)

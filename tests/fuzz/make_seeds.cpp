@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kTargets[] = {"fuzz_gltf", "fuzz_profile", "fuzz_mapping",
-                                    "fuzz_expressions", "fuzz_api"};
+                                    "fuzz_expressions", "fuzz_api", "fuzz_scenario"};
 
 bool Write(const fs::path& path, const void* data, size_t size) {
   if (fs::exists(path)) return true;
@@ -106,6 +106,11 @@ int main(int argc, char** argv) {
       for (const auto& e : fs::directory_iterator(seeds / t))
         if (e.is_regular_file()) CopyInto(e.path(), out / t);
   }
+  // The scenario suite seeds the scenario target: every key of the format, in use.
+  const fs::path suite = seeds / ".." / ".." / "scenarios";
+  if (fs::is_directory(suite))
+    for (const auto& e : fs::directory_iterator(suite))
+      if (e.is_regular_file() && e.path().extension() == ".json") CopyInto(e.path(), out / "fuzz_scenario");
   const std::string profile = enl_builtin_profile_json();
   bool ok = Write(out / "fuzz_profile" / "builtin_profile.json", profile.data(), profile.size());
 
