@@ -10,8 +10,9 @@ set -euo pipefail
 what="${1:-test}"
 build_dir="${BUILD_DIR:-build}"
 
+# gnuplot-nox draws `enliven plot` (the demo's plots and the plot tests); no X needed.
 packages=(cmake make g++ pkg-config libglm-dev libtinygltf-dev nlohmann-json3-dev
-          libpcg-cpp-dev libcli11-dev libmuparser-dev libmeshoptimizer-dev)
+          libpcg-cpp-dev libcli11-dev libmuparser-dev libmeshoptimizer-dev gnuplot-nox)
 if [[ "$what" == "test" ]]; then
   # gltfpack makes the EXT_meshopt_compression files the importer tests read.
   packages+=(libgtest-dev libbenchmark-dev gltfpack)
