@@ -2,8 +2,10 @@
 # SPDX-License-Identifier: MIT
 include(GoogleTest)
 
-# One GoogleTest binary per module; test files are globbed (*_test.cpp).
+# One GoogleTest binary per module; test files are globbed (*_test.cpp). An optional fourth
+# argument prefixes the ctest names (scenario_tests: "scenario.", so -R scenario finds them).
 function(enliven_test_binary name dir lib)
+  set(_prefix "${ARGV3}")
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   if(NOT _sources)
     return()
@@ -23,7 +25,7 @@ function(enliven_test_binary name dir lib)
     # gltfpack (Debian package gltfpack) makes a meshopt-compressed model for the bake
     # test; "" when it is missing, and that test skips.
     ENLIVEN_GLTFPACK_DEFAULT="${ENLIVEN_GLTFPACK}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${_prefix}")
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
@@ -85,7 +87,7 @@ enliven_test_binary(bridge_tests bridge enliven)
 # Jobs of the character runtime tested on their own (the face retarget's VRM rules).
 target_include_directories(bridge_tests PRIVATE ${PROJECT_SOURCE_DIR}/bridge/src)
 # The scenario library: its parser, measures on synthetic and real runs, CSV and plots.
-enliven_test_binary(scenario_tests scenario enliven_scenario)
+enliven_test_binary(scenario_tests scenario enliven_scenario scenario.)
 foreach(_t animation_tests bridge_tests scenario_tests)
   if(TARGET ${_t})
     target_link_libraries(${_t} PRIVATE enliven_test_support)
