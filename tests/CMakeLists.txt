@@ -122,6 +122,21 @@ if(TARGET enliven_cli)
   set_tests_properties(cli.inspect_a_folder_fails PROPERTIES WILL_FAIL TRUE)
   add_test(NAME cli.bad_arguments_fail COMMAND enliven_cli bake builtin --seconds -3)
   set_tests_properties(cli.bad_arguments_fail PROPERTIES WILL_FAIL TRUE)
+  # `enliven plot` draws a trace CSV with gnuplot (scripts/install-deps.sh installs
+  # gnuplot-nox; without it these fail and say so): the default panels of a small trace, and
+  # a clear failure on a column the trace does not have.
+  set(_trace "${CMAKE_CURRENT_SOURCE_DIR}/scenario/data/small_trace.csv")
+  set(_plot "${CMAKE_CURRENT_BINARY_DIR}/output/cli_plot.svg")
+  add_test(NAME cli.plot_writes_svg
+    COMMAND sh -c "rm -f \"${_plot}\" && \"$<TARGET_FILE:enliven_cli>\" plot \"${_trace}\" -o \"${_plot}\" && grep -c 'gnuplot_plot_' \"${_plot}\" && grep -o '<text>guard: [a-zA-Z ]*</text>' \"${_plot}\" && grep -q '^</svg>' \"${_plot}\" && echo 'svg complete'"
+  )
+  # 8 columns and 2 limit lines in 6 panels, the last of them the AI state, and a whole SVG.
+  set_tests_properties(cli.plot_writes_svg PROPERTIES
+    PASS_REGULAR_EXPRESSION "wrote [^\n]*cli_plot.svg\n10\n<text>guard: eyelids</text>.*<text>guard: AI state</text>\nsvg complete")
+  add_test(NAME cli.plot_bad_column_fails
+    COMMAND enliven_cli plot "${_trace}" -o "${CMAKE_CURRENT_BINARY_DIR}/output/cli_plot_bad.svg"
+            --columns guard.head_yaw_deg,guard.nope)
+  set_tests_properties(cli.plot_bad_column_fails PROPERTIES WILL_FAIL TRUE)
   if(ENLIVEN_ASSETS_DIR)
     set(_robot "${ENLIVEN_ASSETS_DIR}/RobotExpressive/RobotExpressive.glb")
     add_test(NAME cli.inspect_robot COMMAND enliven_cli inspect "${_robot}")

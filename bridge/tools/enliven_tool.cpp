@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       AddInspectCommand(app),
       AddBakeCommand(app),
+      AddPlotCommand(app),
   };
   CLI11_PARSE(app, argc, argv);
   for (const Command& c : commands)
