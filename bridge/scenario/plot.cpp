@@ -354,10 +354,10 @@ bool Plot(const PlotRequest& request, std::string* error) {
     for (size_t k = 0; k < panel.columns.size(); ++k)
       longest_label = std::max(longest_label,
                                (panel.labels.empty() ? panel.columns[k] : panel.labels[k]).size());
-  // One legend width for all panels so that the time axes line up (about 7 px a character
+  // One legend width for all panels so that the time axes line up (about 7.5 px a character
   // at 10 pt, plus the line sample and gaps).
   const double legend_px =
-      std::clamp(7.0 * static_cast<double>(longest_label) + 70.0, 120.0, width / 2);
+      std::clamp(7.5 * static_cast<double>(longest_label) + 70.0, 120.0, width / 2);
   const auto from_top = [&](double px) { return Number(1.0 - px / height); };
 
   std::string title = request.title.empty() ? table.title : request.title;
