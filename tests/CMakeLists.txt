@@ -2,8 +2,10 @@
 # SPDX-License-Identifier: MIT
 include(GoogleTest)
 
-# One GoogleTest binary per module; test files are globbed (*_test.cpp).
+# One GoogleTest binary per module; test files are globbed (*_test.cpp). An optional fourth
+# argument prefixes the ctest names (scenario_tests: "scenario.", so -R scenario finds them).
 function(enliven_test_binary name dir lib)
+  set(_prefix "${ARGV3}")
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   if(NOT _sources)
     return()
@@ -23,7 +25,7 @@ function(enliven_test_binary name dir lib)
     # gltfpack (Debian package gltfpack) makes a meshopt-compressed model for the bake
     # test; "" when it is missing, and that test skips.
     ENLIVEN_GLTFPACK_DEFAULT="${ENLIVEN_GLTFPACK}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${_prefix}")
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
@@ -85,7 +87,7 @@ enliven_test_binary(bridge_tests bridge enliven)
 # Jobs of the character runtime tested on their own (the face retarget's VRM rules).
 target_include_directories(bridge_tests PRIVATE ${PROJECT_SOURCE_DIR}/bridge/src)
 # The scenario library: its parser, measures on synthetic and real runs, CSV and plots.
-enliven_test_binary(scenario_tests scenario enliven_scenario)
+enliven_test_binary(scenario_tests scenario enliven_scenario scenario.)
 foreach(_t animation_tests bridge_tests scenario_tests)
   if(TARGET ${_t})
     target_link_libraries(${_t} PRIVATE enliven_test_support)
@@ -120,6 +122,21 @@ if(TARGET enliven_cli)
   set_tests_properties(cli.inspect_a_folder_fails PROPERTIES WILL_FAIL TRUE)
   add_test(NAME cli.bad_arguments_fail COMMAND enliven_cli bake builtin --seconds -3)
   set_tests_properties(cli.bad_arguments_fail PROPERTIES WILL_FAIL TRUE)
+  # `enliven plot` draws a trace CSV with gnuplot (scripts/install-deps.sh installs
+  # gnuplot-nox; without it these fail and say so): the default panels of a small trace, and
+  # a clear failure on a column the trace does not have.
+  set(_trace "${CMAKE_CURRENT_SOURCE_DIR}/scenario/data/small_trace.csv")
+  set(_plot "${CMAKE_CURRENT_BINARY_DIR}/output/cli_plot.svg")
+  add_test(NAME cli.plot_writes_svg
+    COMMAND sh -c "rm -f \"${_plot}\" && \"$<TARGET_FILE:enliven_cli>\" plot \"${_trace}\" -o \"${_plot}\" && grep -c 'gnuplot_plot_' \"${_plot}\" && grep -o '<text>guard: [a-zA-Z ]*</text>' \"${_plot}\" && grep -q '^</svg>' \"${_plot}\" && echo 'svg complete'"
+  )
+  # 8 columns and 2 limit lines in 6 panels, the last of them the AI state, and a whole SVG.
+  set_tests_properties(cli.plot_writes_svg PROPERTIES
+    PASS_REGULAR_EXPRESSION "wrote [^\n]*cli_plot.svg\n10\n<text>guard: eyelids</text>.*<text>guard: AI state</text>\nsvg complete")
+  add_test(NAME cli.plot_bad_column_fails
+    COMMAND enliven_cli plot "${_trace}" -o "${CMAKE_CURRENT_BINARY_DIR}/output/cli_plot_bad.svg"
+            --columns guard.head_yaw_deg,guard.nope)
+  set_tests_properties(cli.plot_bad_column_fails PROPERTIES WILL_FAIL TRUE)
   if(ENLIVEN_ASSETS_DIR)
     set(_robot "${ENLIVEN_ASSETS_DIR}/RobotExpressive/RobotExpressive.glb")
     add_test(NAME cli.inspect_robot COMMAND enliven_cli inspect "${_robot}")

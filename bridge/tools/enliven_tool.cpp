@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       AddBakeCommand(app),
       AddScenarioCommand(app),
       AddTraceCommand(app),
+      AddPlotCommand(app),
   };
   CLI11_PARSE(app, argc, argv);
   for (const Command& c : commands)
