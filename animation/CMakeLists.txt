@@ -6,6 +6,10 @@ file(GLOB ENLIVEN_ANIMATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(enliven_animation STATIC ${ENLIVEN_ANIMATION_SOURCES})
 add_library(Enliven::animation ALIAS enliven_animation)
 target_include_directories(enliven_animation PUBLIC include PRIVATE src)
+# Its objects also go into libenliven.so (bridge/CMakeLists.txt): hidden by default, so that
+# only the C API is exported and calls inside the library need no interposition.
+set_target_properties(enliven_animation PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(enliven_animation
   PUBLIC glm::glm pcg_cpp
   PRIVATE enliven_warnings enliven_codegen TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json muparser::muparser

@@ -5,4 +5,8 @@ file(GLOB ENLIVEN_MOOD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 add_library(enliven_mood STATIC ${ENLIVEN_MOOD_SOURCES})
 add_library(Enliven::mood ALIAS enliven_mood)
 target_include_directories(enliven_mood PUBLIC include PRIVATE src)
+# Its objects also go into libenliven.so (bridge/CMakeLists.txt): hidden by default, so that
+# only the C API is exported and calls inside the library need no interposition.
+set_target_properties(enliven_mood PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(enliven_mood PUBLIC enliven_animation PRIVATE enliven_warnings enliven_codegen nlohmann_json::nlohmann_json)

@@ -34,16 +34,22 @@
 extern "C" {
 #endif
 
-#if defined(ENL_SHARED)
+/* ENL_API marks the functions that the shared library exports. The library is compiled with
+ * hidden visibility and linked with a version script (bridge/package/enliven.map), so that
+ * libenliven.so exports enl_* and nothing else (docs/packaging.md). On GCC and Clang the
+ * attribute is always there: it is what exports the functions, and it keeps them visible to a
+ * program that includes this header under `#pragma GCC visibility push(hidden)`. On Windows,
+ * a program using the DLL defines ENL_SHARED (the CMake target Enliven::enliven_shared does). */
 #if defined(_WIN32)
 #if defined(ENL_BUILDING_LIBRARY)
 #define ENL_API __declspec(dllexport)
-#else
+#elif defined(ENL_SHARED)
 #define ENL_API __declspec(dllimport)
-#endif
 #else
-#define ENL_API __attribute__((visibility("default")))
+#define ENL_API
 #endif
+#elif defined(__GNUC__)
+#define ENL_API __attribute__((visibility("default")))
 #else
 #define ENL_API
 #endif
