@@ -93,3 +93,5 @@ if(ENLIVEN_BUILD_TOOLS)
   set_target_properties(enliven_cli PROPERTIES OUTPUT_NAME enliven)
   target_link_libraries(enliven_cli PRIVATE enliven enliven_scenario CLI11::CLI11 enliven_warnings)
 endif()
+
+add_subdirectory(package)
