@@ -93,6 +93,8 @@ foreach(_t animation_tests bridge_tests scenario_tests)
 endforeach()
 
 add_subdirectory(c_api)
+# The installed package, built against from outside (docs/packaging.md).
+add_subdirectory(package)
 
 if(ENLIVEN_BUILD_BENCHMARKS)
   find_package(benchmark CONFIG REQUIRED)
