@@ -392,7 +392,8 @@ class Compiler {
       const std::string target = p.output.to_expression
                                      ? "expression " + expression_names_[p.output.target]
                                      : "morph " + morphs[p.output.target];
-      Add(Entry::Kind::kExpression, target, inputs, p.source);
+      Add(Entry::Kind::kExpression, target, inputs, p.source,
+          p.output.to_expression ? MovesNote(p.output.target) : std::string());
     }
     for (size_t e = 0; e < expression_names_.size(); ++e)
       if (!Driven(true, static_cast<int32_t>(e)))
@@ -421,6 +422,26 @@ class Compiler {
     ReportScale();
     for (const std::string& n : rig_.source().notes) Add(Entry::Kind::kNote, "import", "", "", n);
     for (const std::string& n : notes_) Add(Entry::Kind::kNote, "mapping", "", "", n);
+  }
+
+  // Which morphs a driven expression moves, with their bind weights, so that a reader of
+  // the report (the scenario measures) can tell which morphs show e.g. the blink:
+  // "moves blink_left (1), blink_right (1)".
+  std::string MovesNote(int32_t expression) const {
+    const FaceRetarget& r = out_->retarget;
+    if (expression < 0 || static_cast<size_t>(expression) >= r.expressions.size()) return {};
+    const FaceRetarget::Expression& x = r.expressions[static_cast<size_t>(expression)];
+    if (x.bind_count == 0) return "moves no morph target";
+    const auto morphs = rig_.morph_names();
+    std::string note = "moves ";
+    for (uint32_t k = 0; k < x.bind_count; ++k) {
+      const FaceRetarget::Bind& b = r.binds[x.first_bind + k];
+      char weight[32];
+      std::snprintf(weight, sizeof(weight), " (%g)", static_cast<double>(b.weight));
+      if (k > 0) note.append(", ");
+      note.append(morphs[static_cast<size_t>(b.morph)]).append(weight);
+    }
+    return note;
   }
 
   void ReportScale() {

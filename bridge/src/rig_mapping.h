@@ -76,7 +76,8 @@ struct BindingReportEntry {
   std::string channel;   ///< Enliven's role or channel, or the driven expression/morph.
   std::string bound_to;  ///< The rig's bone, morph or source; "" when missing.
   std::string source;    ///< How it was found ("name", "VRM humanoid", "mapping"...).
-  std::string note;      ///< What Enliven does about it, when something is missing.
+  std::string note;      ///< What Enliven does about it, when something is missing; for a
+                         ///< driven expression, the morphs it moves ("moves a (1), b (0.5)").
 };
 
 /// A rig's mapping resolved against it: what the character runtime uses.

@@ -4,6 +4,7 @@
 // retarget's VRM rules on their own).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -215,6 +216,37 @@ TEST(RigMapping, AModelPathThatIsADirectoryIsAnIoError) {
   ASSERT_EQ(enl_context_create(nullptr, &context), ENL_OK);
   EXPECT_EQ(enl_rig_create_from_file(context, ENLIVEN_TEST_OUTPUT_DIR, &rig), ENL_ERROR_IO);
   enl_context_destroy(context);
+}
+
+// Godette has no eyeBlink morphs: its VRM blink presets show the blink. The report names the
+// morphs each driven expression moves, so a reader knows which morphs show the lids; and
+// those are the morphs that close when the character blinks.
+TEST(RigMapping, TheReportNamesTheMorphsADrivenExpressionMoves) {
+  ENLIVEN_ASSETS(assets);
+  MappedRig r;
+  ASSERT_EQ(r.Load(Asset(assets, "Godette_vrm/Godette_vrm_v4.vrm"), nullptr), ENL_OK) << enl_last_error();
+  const enl_binding_entry blink = r.Entry(ENL_BINDING_EXPRESSION, "expression blink");
+  ASSERT_EQ(blink.kind, ENL_BINDING_EXPRESSION);
+  EXPECT_STREQ(blink.bound_to, "blink");
+  EXPECT_STREQ(blink.note, "moves blink_left (1), blink_right (1)");
+  EXPECT_STREQ(r.Entry(ENL_BINDING_EXPRESSION, "expression blinkLeft").note, "moves blink_left (1)");
+  const char* text = nullptr;
+  ASSERT_EQ(enl_rig_get_binding_report(r.context(), r.rig(), &text), ENL_OK);
+  EXPECT_NE(std::string(text).find("expression blink <- blink [VRM preset]; moves blink_left (1)"),
+            std::string::npos)
+      << text;
+  const enl_character c = r.Character();
+  ASSERT_EQ(enl_character_set_blink_rate(r.context(), c, 0.0f), ENL_OK);
+  Simulate(r.context(), 0.5f);
+  ASSERT_EQ(enl_character_request_blink(r.context(), c), ENL_OK);
+  float peak[2] = {0, 0};
+  for (int f = 0; f < 30; ++f) {
+    enl_context_update(r.context(), 1.0f / 60.0f);
+    peak[0] = std::max(peak[0], r.Weight(c, "blink_left"));
+    peak[1] = std::max(peak[1], r.Weight(c, "blink_right"));
+  }
+  EXPECT_GT(peak[0], 0.9f);
+  EXPECT_GT(peak[1], 0.9f);
 }
 
 TEST(RigMapping, BuiltInRigReportsEveryRoleItBinds) {

@@ -238,7 +238,9 @@ typedef struct enl_binding_entry {
   const char* source;    /**< How it was found: "exact name", "VRM humanoid", "name",
                               "hierarchy", "mapping", "VRM preset", ... */
   const char* note;      /**< When something is missing, what Enliven does instead
-                              (e.g. "no eye bones: gaze uses eyeLook* morphs"). */
+                              (e.g. "no eye bones: gaze uses eyeLook* morphs"); for a
+                              driven expression, the morphs it moves with their bind
+                              weights ("moves blink_left (1), blink_right (1)"). */
 } enl_binding_entry;
 
 /** Entry `index` (0 .. enl_rig_info.binding_count - 1) of the rig's binding report. */
