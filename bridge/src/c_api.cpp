@@ -29,6 +29,7 @@ static_assert(sizeof(enl_mapping_error) == 200, "enl_mapping_error layout");
 static_assert(sizeof(enl_rig_desc) == 4 * sizeof(void*), "enl_rig_desc layout");
 static_assert(sizeof(enl_rig_info) == 12 * 4, "enl_rig_info layout");
 static_assert(sizeof(enl_binding_entry) == 5 * sizeof(void*), "enl_binding_entry layout");
+static_assert(sizeof(enl_rig_bone) == 2 * sizeof(void*) + 12 * 4, "enl_rig_bone layout");
 
 extern "C" {
 

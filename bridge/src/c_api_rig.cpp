@@ -223,6 +223,48 @@ enl_result enl_rig_get_info(const enl_context* context, enl_rig rig, enl_rig_inf
   });
 }
 
+enl_result enl_rig_get_bone(const enl_context* context, enl_rig rig, uint32_t index,
+                            enl_rig_bone* out_bone) {
+  return enliven::bridge::Guarded(context, "enl_rig_get_bone", [&]() -> enl_result {
+    constexpr const char* fn = "enl_rig_get_bone";
+    ENL_TRY(CheckContext(context, fn));
+    ENL_TRY(CheckPointer(out_bone, "out_bone", fn));
+    const auto* entry = context->FindRig(rig);
+    if (!entry)
+      return Fail(ENL_ERROR_INVALID_HANDLE, "%s: rig handle 0x%08x is not alive", fn, rig.id);
+    const auto& e = **entry;
+    const auto bones = e.rig.bones();
+    if (index >= bones.size())
+      return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: index %u is not below the bone count %zu", fn,
+                  index, bones.size());
+    const enliven::animation::Bone& b = bones[index];
+    enl_rig_bone out{};
+    out.name = b.name.c_str();
+    // The role names are string literals (channels.cpp), so their storage is static.
+    out.role = "";
+    for (int r = 0; r < enliven::animation::kBoneRoleCount; ++r)
+      if (e.binding.bone[r] == static_cast<int32_t>(index)) {
+        out.role = enliven::animation::BoneRoleName(static_cast<enliven::animation::BoneRole>(r)).data();
+        break;
+      }
+    out.parent = b.parent;
+    out.driven_index = -1;
+    for (size_t k = 0; k < e.driven_bones.size(); ++k)
+      if (e.driven_bones[k] == static_cast<int32_t>(index)) out.driven_index = static_cast<int32_t>(k);
+    const enliven::animation::Transform& t = b.rest;
+    for (int k = 0; k < 3; ++k) {
+      out.translation[k] = t.translation[k];
+      out.scale[k] = t.scale[k];
+    }
+    out.rotation[0] = t.rotation.x;
+    out.rotation[1] = t.rotation.y;
+    out.rotation[2] = t.rotation.z;
+    out.rotation[3] = t.rotation.w;
+    *out_bone = out;
+    return ENL_OK;
+  });
+}
+
 enl_result enl_rig_get_binding_entry(const enl_context* context, enl_rig rig, uint32_t index,
                                      enl_binding_entry* out_entry) {
   return enliven::bridge::Guarded(context, "enl_rig_get_binding_entry", [&]() -> enl_result {

@@ -15,6 +15,10 @@
 #include <thread>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
+
 #include "support/character_fixture.h"
 
 namespace enliven::test {
@@ -224,6 +228,18 @@ TEST_F(CApiCharacter, RigFunctionsRejectBadInput) {
   ASSERT_EQ(enl_rig_get_counts(ctx, f.rig(), &m, &b), ENL_OK);
   EXPECT_GE(m, 52u);
   EXPECT_GE(b, 38u);  // one per bone role
+  enl_rig_bone bone{};
+  EXPECT_FAILS(enl_rig_get_bone(nullptr, f.rig(), 0, &bone), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_rig_get_bone(ctx, f.rig(), 0, nullptr), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_rig_get_bone(ctx, enl_rig{0}, 0, &bone), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_FAILS(enl_rig_get_bone(ctx, enl_rig{12345}, 0, &bone), ENL_ERROR_INVALID_HANDLE);
+  EXPECT_FAILS(enl_rig_get_bone(ctx, f.rig(), b, &bone), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_FAILS(enl_rig_get_bone(ctx, f.rig(), 0xFFFFFFFFu, &bone), ENL_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(bone.name, nullptr);  // nothing written on failure
+  enl_rig gone{};
+  ASSERT_EQ(enl_rig_create_builtin(ctx, &gone), ENL_OK);
+  ASSERT_EQ(enl_rig_destroy(ctx, gone), ENL_OK);
+  EXPECT_FAILS(enl_rig_get_bone(ctx, gone, 0, &bone), ENL_ERROR_INVALID_HANDLE);
 }
 
 TEST_F(CApiCharacter, DestroyedRigKeepsItsCharactersAlive) {
@@ -523,6 +539,131 @@ TEST(CApiPose, WeightsStayInRangeAndLocalIsRestTimesOffset) {
   EXPECT_GT(moved_t, 1e-4f);
   EXPECT_GT(moved_r, 1e-5f);
   EXPECT_GT(moved_s, 1e-3f);
+}
+
+// The whole skeleton as an engine poses it from the C API alone: every bone of
+// enl_rig_get_bone at its rest transform, the driven ones at their LOCAL pose. Model space.
+std::vector<glm::mat4> PoseSkeleton(const enl_context* ctx, enl_rig rig,
+                                    const std::vector<enl_bone_pose>& local) {
+  uint32_t morphs = 0, n = 0;
+  EXPECT_EQ(enl_rig_get_counts(ctx, rig, &morphs, &n), ENL_OK);
+  std::vector<glm::mat4> m(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    enl_rig_bone b{};
+    EXPECT_EQ(enl_rig_get_bone(ctx, rig, i, &b), ENL_OK) << enl_last_error();
+    const float* t = b.translation;
+    const float* r = b.rotation;
+    const float* s = b.scale;
+    if (b.driven_index >= 0) {
+      const enl_bone_pose& p = local[static_cast<size_t>(b.driven_index)];
+      t = p.translation;
+      r = p.rotation;
+      s = p.scale;
+    }
+    const glm::mat4 l = glm::translate(glm::mat4(1.0f), glm::vec3(t[0], t[1], t[2])) *
+                        glm::mat4_cast(glm::quat(r[3], r[0], r[1], r[2])) *
+                        glm::scale(glm::mat4(1.0f), glm::vec3(s[0], s[1], s[2]));
+    m[i] = b.parent < 0 ? l : m[static_cast<size_t>(b.parent)] * l;
+  }
+  return m;
+}
+
+// enl_rig_get_bone says what the file says: each bone's name, parent and rest transform as
+// written (translation, rotation x y z w, scale), the role bound to it, and its slot in the
+// character's pose.
+TEST(CApiRigBones, EachBoneIsAsTheFileWroteIt) {
+  CharacterFixture f;
+  enl_rig rig{};
+  ASSERT_EQ(enl_rig_create_from_file(f.context(), WriteRestRig().c_str(), &rig), ENL_OK)
+      << enl_last_error();
+  const enl_character c = f.CreateOn(rig, 3);
+  uint32_t morphs = 0, n = 0, driven = 0;
+  ASSERT_EQ(enl_rig_get_counts(f.context(), rig, &morphs, &n), ENL_OK);
+  ASSERT_EQ(enl_character_get_bone_count(f.context(), c, &driven), ENL_OK);
+  ASSERT_EQ(n, std::size(kRestBones));
+  std::vector<int> slot_seen(driven, 0);
+  for (uint32_t i = 0; i < n; ++i) {
+    enl_rig_bone b{};
+    ASSERT_EQ(enl_rig_get_bone(f.context(), rig, i, &b), ENL_OK) << enl_last_error();
+    size_t k = 0;
+    while (k < std::size(kRestBones) && std::string(kRestBones[k].name) != b.name) ++k;
+    ASSERT_LT(k, std::size(kRestBones)) << b.name;
+    const RestBone& rest = kRestBones[k];
+    EXPECT_STREQ(b.role, rest.name);  // the file uses Enliven's role names
+    EXPECT_LT(b.parent, static_cast<int32_t>(i)) << b.name;
+    if (rest.parent < 0) {
+      EXPECT_EQ(b.parent, -1) << b.name;
+    } else {
+      enl_rig_bone parent{};
+      ASSERT_EQ(enl_rig_get_bone(f.context(), rig, static_cast<uint32_t>(b.parent), &parent), ENL_OK);
+      EXPECT_STREQ(parent.name, kRestBones[rest.parent].name) << b.name;
+    }
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_FLOAT_EQ(b.translation[a], rest.t[a]) << b.name;
+      EXPECT_FLOAT_EQ(b.scale[a], rest.s[a]) << b.name;
+    }
+    for (int a = 0; a < 4; ++a) EXPECT_NEAR(b.rotation[a], rest.r[a], 1e-6f) << b.name;
+    ASSERT_GE(b.driven_index, 0) << b.name << ": every role bound is driven";
+    ASSERT_LT(b.driven_index, static_cast<int32_t>(driven));
+    const char* name = nullptr;
+    ASSERT_EQ(enl_character_get_bone_name(f.context(), c, static_cast<uint32_t>(b.driven_index), &name),
+              ENL_OK);
+    EXPECT_STREQ(name, b.name);
+    ++slot_seen[static_cast<size_t>(b.driven_index)];
+  }
+  for (uint32_t k = 0; k < driven; ++k) EXPECT_EQ(slot_seen[k], 1) << "pose slot " << k;
+}
+
+// An engine posing the built-in skeleton from enl_rig_get_bone (rest where Enliven does not
+// drive, LOCAL where it does) puts the eyes where Enliven aims them from: with the head
+// turned towards a target, the gaze origin is the midpoint of the two eye bones.
+TEST(CApiRigBones, PosingTheSkeletonPutsTheEyesWhereTheGazeStarts) {
+  CharacterFixture f;
+  const enl_character c = f.Create(5);
+  const float target[3] = {1.2f, 1.9f, 1.0f};  // well to the left and above: head and neck turn
+  ASSERT_EQ(enl_character_set_attention_target(f.context(), c, target), ENL_OK);
+  for (int i = 0; i < 120; ++i) ASSERT_EQ(enl_character_update(f.context(), c, 1.0f / 60.0f), ENL_OK);
+  uint32_t morphs = 0, n = 0, driven = 0;
+  ASSERT_EQ(enl_rig_get_counts(f.context(), f.rig(), &morphs, &n), ENL_OK);
+  ASSERT_EQ(enl_character_get_bone_count(f.context(), c, &driven), ENL_OK);
+  int32_t head = -1, eye[2] = {-1, -1};
+  std::vector<int> slot_seen(driven, 0);
+  for (uint32_t i = 0; i < n; ++i) {
+    enl_rig_bone b{};
+    ASSERT_EQ(enl_rig_get_bone(f.context(), f.rig(), i, &b), ENL_OK);
+    ASSERT_NE(b.name, nullptr);
+    ASSERT_NE(b.role, nullptr);
+    EXPECT_LT(b.parent, static_cast<int32_t>(i)) << b.name << ": parents come first";
+    if (std::string(b.role) == "head") head = static_cast<int32_t>(i);
+    if (std::string(b.role) == "leftEye") eye[0] = static_cast<int32_t>(i);
+    if (std::string(b.role) == "rightEye") eye[1] = static_cast<int32_t>(i);
+    if (b.driven_index >= 0) {
+      const char* name = nullptr;
+      ASSERT_EQ(enl_character_get_bone_name(f.context(), c, static_cast<uint32_t>(b.driven_index), &name),
+                ENL_OK);
+      EXPECT_STREQ(name, b.name);
+      ++slot_seen[static_cast<size_t>(b.driven_index)];
+    } else {
+      EXPECT_STREQ(b.role, "") << b.name << ": a bone with a role is driven";
+    }
+  }
+  for (uint32_t k = 0; k < driven; ++k) EXPECT_EQ(slot_seen[k], 1) << "pose slot " << k;
+  ASSERT_GE(head, 0);
+  ASSERT_GE(eye[0], 0);
+  ASSERT_GE(eye[1], 0);
+  enl_rig_bone hb{};
+  ASSERT_EQ(enl_rig_get_bone(f.context(), f.rig(), static_cast<uint32_t>(head), &hb), ENL_OK);
+  EXPECT_STREQ(hb.name, "head");
+
+  const std::vector<glm::mat4> m = PoseSkeleton(f.context(), f.rig(), f.Bones(c, ENL_BONE_SPACE_LOCAL));
+  const glm::vec3 mid = 0.5f * (glm::vec3(m[static_cast<size_t>(eye[0])][3]) +
+                                glm::vec3(m[static_cast<size_t>(eye[1])][3]));
+  enl_gaze_state g{};
+  ASSERT_EQ(enl_character_get_gaze(f.context(), c, &g), ENL_OK);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(mid[a], g.origin[a], 1e-4f) << "axis " << a;
+  // And the head did turn (its +Z is the built-in rig's facing): the check was not at rest.
+  const glm::vec3 forward = glm::normalize(glm::vec3(m[static_cast<size_t>(head)][2]));
+  EXPECT_GT(std::atan2(forward.x, forward.z) * 57.29578f, 15.0f);
 }
 
 }  // namespace

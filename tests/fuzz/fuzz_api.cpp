@@ -307,6 +307,10 @@ void Step(Reader& r, State& s) {
       const uint32_t index = (r.U8() & 1) ? r.U8() : r.U32();
       if (enl_character_get_morph_name(ctx, c, index, &name) == ENL_OK && !name) std::abort();
       if (enl_character_get_bone_name(ctx, c, index, &name) == ENL_OK && !name) std::abort();
+      enl_rig_bone bone{};
+      if (enl_rig_get_bone(ctx, g_rig, index, &bone) == ENL_OK &&
+          (!bone.name || !bone.role || bone.parent >= static_cast<int32_t>(index)))
+        Violation("rig bone", index);
       break;
     }
     case 31: {

@@ -4,6 +4,7 @@
 // path enl_rig_create_from_file takes after reading the file) -> a character, a few updates,
 // and its pose read back and checked.
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -42,6 +43,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // that the context is as it was for the next input.
   enl_rig rig{};
   if (bridge::CreateRigFromDesc(g_context, std::move(desc), nullptr, &rig) != ENL_OK) return 0;
+  // Every bone as enl_rig_get_bone gives it: names, parents first, rest transforms finite.
+  uint32_t morph_count = 0, bone_count = 0;
+  if (enl_rig_get_counts(g_context, rig, &morph_count, &bone_count) != ENL_OK) std::abort();
+  for (uint32_t i = 0; i < bone_count; ++i) {
+    enl_rig_bone b{};
+    if (enl_rig_get_bone(g_context, rig, i, &b) != ENL_OK || !b.name || !b.role ||
+        b.parent >= static_cast<int32_t>(i) || b.parent < -1)
+      fuzz::Violation("rig bone", i);
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(b.translation[k]) || !std::isfinite(b.scale[k]))
+        fuzz::Violation("rig bone rest transform", i);
+  }
   enl_character_desc cd{};
   cd.rig = rig;
   cd.seed = 1;

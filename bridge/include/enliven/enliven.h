@@ -218,6 +218,30 @@ typedef struct enl_rig_info {
 ENL_API enl_result enl_rig_get_info(const enl_context* context, enl_rig rig,
                                     enl_rig_info* out_info);
 
+/** One bone of a rig: what an engine needs to pose the whole skeleton from the driven
+ * bones (forward kinematics: the undriven bones stay at their rest transform). */
+typedef struct enl_rig_bone {
+  const char* name;      /**< As the file spells it. Lives as long as the rig. */
+  const char* role;      /**< Enliven's role bound to it ("head", "leftEye", ... as in
+                              enl_binding_entry.channel), or "" for none. Static storage. */
+  int32_t parent;        /**< Index of the parent bone, -1 for a root. Parents come first
+                              (parent < own index). */
+  int32_t driven_index;  /**< Its slot in enl_character_get_bone_poses() (and
+                              enl_character_get_bone_name()) of the rig's characters, or -1
+                              when Enliven does not drive it. */
+  float translation[3];  /**< Rest local transform, parent space: metres (model units), */
+  float rotation[4];     /**< unit quaternion x, y, z, w, */
+  float scale[3];        /**< and scale (glTF TRS order: scale, rotate, translate). */
+} enl_rig_bone;
+
+/** Bone `index` (0 .. bone count of enl_rig_get_counts() - 1) of the rig, in rig order.
+ * Thread safe like the other read-only queries.
+ * @param out_bone receives the bone; its strings live as long as the rig.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (NULL, index out of range),
+ *   ENL_ERROR_INVALID_HANDLE. */
+ENL_API enl_result enl_rig_get_bone(const enl_context* context, enl_rig rig, uint32_t index,
+                                    enl_rig_bone* out_bone);
+
 /** Kinds of binding report entries (enl_binding_entry.kind). */
 typedef enum enl_binding_kind {
   ENL_BINDING_BONE = 0,       /**< A bone role (channel: "head", "leftIndexProximal"...). */
