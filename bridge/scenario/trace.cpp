@@ -16,6 +16,12 @@ int32_t RigInfo::FindMorph(const std::string& name) const {
   return -1;
 }
 
+int32_t RigInfo::FindFace(const std::string& channel) const {
+  for (const FaceChannel& f : face)
+    if (f.channel == channel) return f.morph;
+  return -1;
+}
+
 const CharacterTrace* Trace::Find(const std::string& id) const {
   for (const CharacterTrace& c : characters)
     if (c.id == id) return &c;

@@ -26,6 +26,22 @@ struct RigBone {
   float scale[3] = {1, 1, 1};
 };
 
+/// An ARKit face channel and the rig morph bound to it (binding report, ENL_BINDING_FACE).
+struct FaceChannel {
+  std::string channel;  ///< "eyeBlinkLeft", "browDownLeft", ...
+  int32_t morph = -1;   ///< Index in the weights.
+};
+
+/// Which morph shows one eye's closure, and its weight when that eye is fully closed, so
+/// that closure = weight / full. The rig's eyeBlinkLeft/Right morph (full 1) when it binds
+/// one; else a morph that the binding report says a blink expression moves (a VRM's "blink"
+/// and "blinkLeft" presets: full = the bind weight); morph -1 when nothing shows the blink.
+struct LidMorph {
+  int32_t morph = -1;
+  float full = 1.0f;
+  std::string how;  ///< e.g. "eyeBlinkLeft", "expression blink + blinkLeft".
+};
+
 /// A character's rig as the C API describes it.
 struct RigInfo {
   std::vector<std::string> morph_names;  ///< In weight order.
@@ -33,10 +49,14 @@ struct RigInfo {
   std::vector<int32_t> driven;           ///< Rig bone index of each pose slot.
   float forward[3] = {0, 0, 1};          ///< The character's facing in model space.
   float up[3] = {0, 1, 0};
+  std::vector<FaceChannel> face;         ///< The ARKit channels the rig binds.
+  LidMorph lids[2];                      ///< [ENL_EYE_LEFT], [ENL_EYE_RIGHT].
   /// Rig index of the bone bound to `role`, or -1.
   int32_t FindRole(const std::string& role) const;
   /// Index of morph `name` in the weights, or -1.
   int32_t FindMorph(const std::string& name) const;
+  /// Index in the weights of the morph bound to ARKit channel `channel`, or -1.
+  int32_t FindFace(const std::string& channel) const;
 };
 
 /// Reads the rig of `character` (made on `rig`) through the C API. False with `*error`.
