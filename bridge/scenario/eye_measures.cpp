@@ -296,6 +296,8 @@ bool ComputeGaze(const CharacterTrace& t, GazeTrace* g, std::string* error) {
     g->gaze_yaw.resize(n);
     g->gaze_pitch.resize(n);
     g->target_error.resize(n);
+    g->target_yaw.resize(n);
+    g->target_pitch.resize(n);
     g->gaze_origin.resize(n);
     g->gaze_dir.resize(n);
     for (int e = 0; e < 2; ++e) {
@@ -327,10 +329,11 @@ bool ComputeGaze(const CharacterTrace& t, GazeTrace* g, std::string* error) {
     const glm::dvec3 origin = 0.5 * (PoseFk::Position(world, eye[0]) + PoseFk::Position(world, eye[1]));
     g->gaze_origin[i] = origin;
     g->gaze_dir[i] = gaze;
-    g->target_error[i] = NAN;
+    g->target_error[i] = g->target_yaw[i] = g->target_pitch[i] = NAN;
     if (f.inputs.has_target) {
       const glm::dvec3 target(f.inputs.target[0], f.inputs.target[1], f.inputs.target[2]);
       g->target_error[i] = AngleDeg(gaze, target - origin);
+      YawPitchDeg(ref, target - origin, &g->target_yaw[i], &g->target_pitch[i]);
     }
   }
   return true;

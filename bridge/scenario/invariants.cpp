@@ -21,11 +21,12 @@ namespace {
 using namespace internal;
 
 // Head-chain and eye speeds may pass the desc's caps by this much, for the motion the caps
-// do not govern: the idle noise on the head (about 1.5 deg at 0.3 Hz: a few deg/s, docs/
-// grip_and_noise.md), the eyes' counter-rotation against it, and the per-eye aim and
-// vergence added after the coordination job (docs/gaze.md); the gaze tests allow the same
-// order (the head under 255 deg/s for a 200 deg/s cap).
-constexpr double kSpeedFactor = 1.25;
+// do not govern: the idle noise on the head (about 1.5 deg at 0.3 Hz: a few deg/s), the
+// eyes' counter-rotation against it, and the per-eye aim and vergence added after the
+// coordination job (docs/gaze.md). Measured on the built-in character through target jumps,
+// a bird at 8 m/s and a target circling the head at 30 to 144 fps: the head at 201 deg/s
+// for its 200 cap, the eyes at 540 for their 500 (the gaze tests allow 550-560).
+constexpr double kSpeedFactor = 1.1;
 constexpr double kSpeedSlackDegS = 20.0;
 // The head may pass its limits by this much: the idle noise rides on a head held at its
 // limit (0.3 x 1.5 deg while tracking, 1.5 deg while wandering), with room to spare.
@@ -208,17 +209,27 @@ bool NoWanderWhileTarget(const CharacterTrace& t, const Span& w, std::string* vi
                          std::string* error) {
   GazeTrace g;
   if (!ComputeGaze(t, &g, error) || !NeedEyes(g, error)) return false;
+  // In reach: the target's direction from the eyes, in the neck parent's facing, within the
+  // head's limits plus the eyes' (the gaze desc's); a target past them is let go of, and the
+  // gaze turning away from it then is no wander.
+  const enl_gaze_desc& d = t.gaze_desc;
+  auto in_reach = [&](size_t i) {
+    return t.frames[i].inputs.has_target &&
+           std::fabs(g.target_yaw[i]) <= d.head_yaw_limit_deg + d.eye_yaw_limit_deg &&
+           g.target_pitch[i] <= d.head_pitch_up_limit_deg + d.eye_pitch_up_limit_deg &&
+           g.target_pitch[i] >= -(d.head_pitch_down_limit_deg + d.eye_pitch_down_limit_deg);
+  };
   // Reached: from the first frame the gaze is within kOnTargetDeg of the target, until the
-  // target is cleared.
+  // target is cleared or leaves the reach.
   std::vector<uint8_t> reached(t.frames.size(), 0);
   bool on = false;
   for (size_t i = 0; i < t.frames.size(); ++i) {
-    if (!t.frames[i].inputs.has_target) on = false;
+    if (!in_reach(i)) on = false;
     else if (g.target_error[i] <= kOnTargetDeg) on = true;
     reached[i] = on;
   }
   auto idle_target = [&](size_t i) {
-    return t.frames[i].inputs.has_target && t.frames[i].inputs.conversation == ENL_CONVERSATION_IDLE;
+    return in_reach(i) && t.frames[i].inputs.conversation == ENL_CONVERSATION_IDLE;
   };
   Bad bad;
   for (const Saccade& s : DetectSaccades(t, EyeInHead(g, -1), kSaccadeSpeedDegS)) {
@@ -278,7 +289,7 @@ const std::vector<InvariantEntry>& Invariants() {
       {{"joint_speed_within_limits",
         "Between consecutive frames the head chain's yaw and pitch speed (head_yaw_deg and "
         "head_pitch_deg's change over the time between the frames) and each eye's eye-in-head "
-        "angular speed stay within the trace's gaze desc speeds x 1.25 + 20 deg/s (room for the "
+        "angular speed stay within the trace's gaze desc speeds x 1.1 + 20 deg/s (room for the "
         "idle noise, its counter-rotation and the per-eye aim, which the caps do not govern). "
         "The violation names the worst frame. Needs a head bone; the eyes are checked when the "
         "rig has eye bones."},
@@ -289,11 +300,13 @@ const std::vector<InvariantEntry>& Invariants() {
         "3 deg for the idle noise that rides on a head held at its limit. Needs a head bone."},
        HeadLimits},
       {{"no_wander_saccade_while_target",
-        "While a target is set and the conversation is idle, once the gaze has reached it "
-        "(gaze_target_error_deg <= 5), no saccade (eye-in-head speed > 50 deg/s, both eyes' "
-        "mean) ends more than 5 deg from the target and farther from it than the eyes were "
-        "before the saccade (so catching up with a moved target is allowed). Needs eye bones; "
-        "holds trivially without a target."},
+        "While a target is set within the gaze's reach (its direction from the eyes, in the "
+        "neck parent's facing, within the gaze desc's head limits plus eye limits) and the "
+        "conversation is idle, once the gaze has reached it (gaze_target_error_deg <= 5), no "
+        "saccade (saccade_amplitude_deg's, both eyes' mean, 50 deg/s) ends more than 5 deg "
+        "from the target and farther from it than the eyes were before the saccade (so "
+        "catching up with a moved target is allowed). Needs eye bones; holds trivially "
+        "without a target."},
        NoWanderWhileTarget},
       {{"no_flip",
         "The head's direction (in the neck parent's facing) never turns by more than 30 deg "

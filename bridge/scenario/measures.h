@@ -21,8 +21,9 @@ struct MeasureSpec {
                         ///< expressions read them), posX posY posZ, scaleX scaleY scaleZ.
   std::string emotion;  ///< "emotion_score": an enl_emotion_name().
   int side = -1;        ///< Eyes and hands: 0 left, 1 right, -1 both (mean / either).
-  double threshold = 0; ///< "gaze_on_target": degrees (0: 5). Blink measures: closure
-                        ///< (0: 0.8). "saccades_per_second": degrees/s (0: 50).
+  double threshold = 0; ///< 0 means the measure's default: "gaze_on_target" degrees (5);
+                        ///< blinks and winks, lid closure (0.5); "perclos", lid closure
+                        ///< (0.8); saccades, eye speed in degrees/s (50).
 };
 
 /// What kind of value a measure gives over a window.

@@ -129,6 +129,9 @@ struct GazeTrace {
   /// Degrees between the gaze ray and the direction from its origin to the target; NaN
   /// without a target.
   std::vector<double> target_error;
+  /// Yaw and pitch of the direction from the gaze's origin to the target, in the neck
+  /// parent's facing; NaN without a target.
+  std::vector<double> target_yaw, target_pitch;
 };
 
 /// Poses every frame of `t` (pose_fk.h) and measures the head and, when the rig has both
