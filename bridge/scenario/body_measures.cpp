@@ -170,7 +170,7 @@ bool BreathSeries(const CharacterTrace& t, const MeasureSpec&, Series* out, std:
     for (size_t i = 0; i < n; ++i) {
       std::string why;
       if (!fk.Solve(t.frames[i], &world, &why))
-        return Fail(error, "frame " + std::to_string(i) + ": " + why);
+        return Fail(error, std::string("frame ") + std::to_string(i) + ": " + why);
       const Axes ref = parent >= 0 ? fk.BoneAxes(world, parent) : fk.RootAxes(t.frames[i]);
       double yaw = 0;
       YawPitchDeg(ref, fk.BoneAxes(world, chest).forward, &yaw, &out->values[i]);

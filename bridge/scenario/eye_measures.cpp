@@ -35,7 +35,7 @@ bool EyeClosure(const CharacterTrace& t, int eye, std::vector<double>* out, std:
   for (size_t i = 0; i < t.frames.size(); ++i) {
     const Frame& f = t.frames[i];
     if (f.weights.size() <= static_cast<size_t>(lid.morph))
-      return Fail(error, "frame " + std::to_string(i) + " has too few weights for the lid morph");
+      return Fail(error, std::string("frame ") + std::to_string(i) + " has too few weights for the lid morph");
     (*out)[i] = std::clamp(static_cast<double>(f.weights[static_cast<size_t>(lid.morph)]) / full, 0.0, 1.0);
   }
   return true;
@@ -310,7 +310,7 @@ bool ComputeGaze(const CharacterTrace& t, GazeTrace* g, std::string* error) {
   for (size_t i = 0; i < n; ++i) {
     const Frame& f = t.frames[i];
     std::string why;
-    if (!fk.Solve(f, &world, &why)) return Fail(error, "frame " + std::to_string(i) + ": " + why);
+    if (!fk.Solve(f, &world, &why)) return Fail(error, std::string("frame ") + std::to_string(i) + ": " + why);
     const Axes ref = parent >= 0 ? fk.BoneAxes(world, parent) : fk.RootAxes(f);
     const Axes h = fk.BoneAxes(world, head);
     YawPitchDeg(ref, h.forward, &g->head_yaw[i], &g->head_pitch[i]);

@@ -343,7 +343,7 @@ bool CheckInvariant(const CharacterTrace& trace, const std::string& name, const 
   for (const InvariantEntry& e : Invariants())
     if (name == e.info.name) entry = &e;
   if (!entry) {
-    if (error) *error = "unknown invariant '" + name + "'";
+    if (error) *error = std::string("unknown invariant '") + name + "'";
     return false;
   }
   Span span;

@@ -83,7 +83,7 @@ bool PrototypeMorphs(const CharacterTrace& t, const MeasureSpec& s, std::vector<
   if (s.emotion.empty()) return Fail(error, s.name + " needs an emotion (joy, sadness, ...)");
   const int e = FindEmotion(s.emotion);
   if (e < 0)
-    return Fail(error, "unknown emotion '" + s.emotion +
+    return Fail(error, std::string("unknown emotion '") + s.emotion +
                            "' (joy, sadness, anger, fear, surprise, disgust, contempt)");
   const Prototype* p = nullptr;
   for (const Prototype& q : Prototypes())
@@ -95,7 +95,7 @@ bool PrototypeMorphs(const CharacterTrace& t, const MeasureSpec& s, std::vector<
   for (const char* c : p->channels) {
     const int32_t m = t.rig.FindFace(c);
     if (m < 0)
-      return Fail(error, "the rig binds no " + std::string(c) + " morph, which " +
+      return Fail(error, std::string("the rig binds no ") + std::string(c) + " morph, which " +
                              enl_emotion_name(e) + "'s prototype needs");
     morphs->push_back(m);
   }
@@ -108,7 +108,7 @@ double W(const Frame& f, int32_t m) { return static_cast<double>(f.weights[stati
 bool CheckWeightCounts(const CharacterTrace& t, std::string* error) {
   for (size_t i = 0; i < t.frames.size(); ++i)
     if (t.frames[i].weights.size() != t.rig.morph_names.size())
-      return Fail(error, "frame " + std::to_string(i) + " has " +
+      return Fail(error, std::string("frame ") + std::to_string(i) + " has " +
                              std::to_string(t.frames[i].weights.size()) + " weights, the rig " +
                              std::to_string(t.rig.morph_names.size()) + " morphs");
   return true;
@@ -121,7 +121,7 @@ bool WeightSeries(const CharacterTrace& t, const MeasureSpec& s, Series* out, st
   int32_t m = t.rig.FindMorph(s.channel);
   if (m < 0) m = t.rig.FindFace(s.channel);
   if (m < 0)
-    return Fail(error, "the rig has no morph target '" + s.channel +
+    return Fail(error, std::string("the rig has no morph target '") + s.channel +
                            "' (neither the rig's own name nor an ARKit channel it binds)");
   if (!CheckWeightCounts(t, error)) return false;
   out->values.resize(t.frames.size());
@@ -141,14 +141,14 @@ bool BoneSeries(const CharacterTrace& t, const MeasureSpec& s, Series* out, std:
   for (int c = 0; c < 9; ++c)
     if (what == kComponents[c]) component = c;
   if (component < 0)
-    return Fail(error, "unknown bone channel '" + what +
+    return Fail(error, std::string("unknown bone channel '") + what +
                            "' (rotX rotY rotZ posX posY posZ scaleX scaleY scaleZ)");
   // A role first (bone names may contain dots: the channel is split at the last one).
   int32_t bone = t.rig.FindRole(who);
   if (bone < 0)
     for (size_t b = 0; b < t.rig.bones.size(); ++b)
       if (t.rig.bones[b].name == who) bone = static_cast<int32_t>(b);
-  if (bone < 0) return Fail(error, "the rig has no role nor bone named '" + who + "'");
+  if (bone < 0) return Fail(error, std::string("the rig has no role nor bone named '") + who + "'");
   const RigBone& rb = t.rig.bones[static_cast<size_t>(bone)];
   const glm::quat rest_r(rb.rotation[3], rb.rotation[0], rb.rotation[1], rb.rotation[2]);
   out->values.resize(t.frames.size());
@@ -188,7 +188,7 @@ bool InputSeries(const CharacterTrace& t, const MeasureSpec& s, Series* out, std
   for (int k = 0; k < 7; ++k)
     if (c == kNames[k]) which = k;
   if (which < 0 && emotion < 0)
-    return Fail(error, "unknown input '" + s.channel +
+    return Fail(error, std::string("unknown input '") + s.channel +
                            "' (fatigue pain pleasure arousal dominance target conversation, or an "
                            "emotion: joy sadness anger fear surprise disgust contempt relief)");
   out->values.resize(t.frames.size());
@@ -274,7 +274,7 @@ bool FindSpan(const CharacterTrace& t, const Window& w, Span* span, std::string*
   }
   if (any) return true;
   char text[160];
-  if (t.frames.empty()) return Fail(error, "the trace of '" + t.id + "' has no frames");
+  if (t.frames.empty()) return Fail(error, std::string("the trace of '") + t.id + "' has no frames");
   std::snprintf(text, sizeof(text), "no frames in the window [%g, %s] s (the trace spans [%g, %g] s)",
                 w.from, w.to < 0 ? "end" : std::to_string(w.to).c_str(), t.frames.front().time,
                 t.frames.back().time);
@@ -440,16 +440,19 @@ const std::vector<Entry>& Table() {
         "eyes) at or above threshold (default 0.8)."},
        nullptr, nullptr, Perclos},
       {{"breaths_per_minute", kScalar, "1/min", "",
-        "Breathing rate over the window from breath_signal: smoothed by a centred 0.2 s "
-        "moving average, its peaks and troughs found with a hysteresis of a quarter of its 5-95 "
-        "percentile range (so the idle noise and frame jitter do not count) and placed by a "
-        "parabola through the three frames around each; 60 x (troughs - 1) / (time from the "
-        "first trough to the last). Needs two breaths in the window."},
+        "Breathing rate over the window from breath_signal: its peaks and troughs are found "
+        "on the signal smoothed by a centred 0.2 s moving average, with a hysteresis of a "
+        "quarter of the smoothed signal's 5-95 percentile range (so the idle noise and frame "
+        "jitter do not count), then placed on the recorded signal (its extreme within 0.1 s, "
+        "refined by a parabola through that frame and its two neighbours); extremes at the "
+        "window's edges are dropped. 60 x (troughs - 1) / (time from the first trough to the "
+        "last). Needs two troughs in the window."},
        nullptr, nullptr, BreathRate},
       {{"ie_ratio", kScalar, "", "",
         "Inhale time over exhale time (I:E, e.g. 0.6 for 1:1.65) over the window's complete "
         "breaths, from breaths_per_minute's troughs and peaks: the sum of trough-to-peak times "
-        "over the sum of peak-to-next-trough times."},
+        "over the sum of peak-to-next-trough times. From the chest (no breastbone or shoulders "
+        "driven) its idle noise, of the breath's own size and frequency, biases it."},
        nullptr, nullptr, IeRatio},
       {{"saccades_per_second", kScalar, "1/s", "side, threshold",
         "Saccades (saccade_amplitude_deg's, threshold default 50 deg/s) that start in the "
@@ -498,7 +501,7 @@ const MeasureInfo* FindMeasure(const std::string& name) {
 bool Measure(const CharacterTrace& trace, const MeasureSpec& spec, const Window& window,
              std::vector<double>* values, std::vector<double>* value_times, std::string* error) {
   const Entry* e = FindEntry(spec.name);
-  if (!e) return Fail(error, "unknown measure '" + spec.name + "'");
+  if (!e) return Fail(error, std::string("unknown measure '") + spec.name + "'");
   if (!CheckSpec(spec, error)) return false;
   Span span;
   if (!FindSpan(trace, window, &span, error)) return false;
@@ -536,7 +539,7 @@ bool Measure(const CharacterTrace& trace, const MeasureSpec& spec, const Window&
 bool MeasureSeries(const CharacterTrace& trace, const MeasureSpec& spec,
                    std::vector<double>* values, std::string* error) {
   const Entry* e = FindEntry(spec.name);
-  if (!e) return Fail(error, "unknown measure '" + spec.name + "'");
+  if (!e) return Fail(error, std::string("unknown measure '") + spec.name + "'");
   if (!e->series) return Fail(error, spec.name + " is not a per-frame measure");
   if (!CheckSpec(spec, error)) return false;
   Series s;

@@ -86,7 +86,7 @@ bool PoseFk::Solve(const Frame& frame, std::vector<glm::dmat4>* world, std::stri
   for (const enl_bone_pose& p : frame.bones) {
     if (p.bone_index >= n) {
       if (error)
-        *error = "a frame's bone pose names bone " + std::to_string(p.bone_index) + " of a rig of " +
+        *error = std::string("a frame's bone pose names bone ") + std::to_string(p.bone_index) + " of a rig of " +
                  std::to_string(n) + " bones";
       return false;
     }
