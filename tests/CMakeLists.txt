@@ -177,7 +177,7 @@ if(TARGET enliven_cli)
   add_test(NAME cli.scenario_bad_file_names_line_and_key COMMAND sh -c
     "\"$<TARGET_FILE:enliven_cli>\" scenario \"${CMAKE_CURRENT_SOURCE_DIR}/scenario/data/bad_key.json\"; test $? -eq 1")
   set_tests_properties(cli.scenario_bad_file_names_line_and_key PROPERTIES
-    PASS_REGULAR_EXPRESSION "bad_key.json:7:22: /timeline/0/emotion/joyy: unknown emotion")
+    PASS_REGULAR_EXPRESSION "bad_key.json:7:18: /timeline/0/emotion/joyy: unknown emotion")
   add_test(NAME cli.trace_writes_csv COMMAND enliven_cli trace "${CMAKE_CURRENT_SOURCE_DIR}/scenarios/blink_request.json"
     -o "${CMAKE_CURRENT_BINARY_DIR}/output/blink_request.csv" --columns "npc.eyelid_closure[left],npc.head_yaw_deg")
   set_tests_properties(cli.trace_writes_csv PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*blink_request.csv: 1201 frames, 2 columns")

@@ -13,6 +13,10 @@ namespace enliven::scenario {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// Events and hitches happen at the first frame that starts within this of their time: the
+// frame times are floats (as a game passes them) summed, so 1.0 s may be reached as
+// 0.99999997 s.
+constexpr double kTimeTolerance = 1e-4;
 
 std::string LastError(const char* what) {
   std::string s = what;
@@ -36,7 +40,7 @@ class Clock {
   explicit Clock(const Scenario& s) : s_(s), rng_(s.dt_seed ? s.dt_seed : 1) {}
   float Next(double now) {
     for (size_t h = next_hitch_; h < s_.hitches.size(); ++h) {
-      if (!used_[h] && now + 1e-9 >= s_.hitches[h].at) {
+      if (!used_[h] && now + kTimeTolerance >= s_.hitches[h].at) {
         used_[h] = true;
         return s_.hitches[h].dt;
       }
@@ -92,10 +96,10 @@ class Runner {
     // dt 0 evaluates the pose without advancing time: frame 0 then has where the eyes are.
     if (enl_context_update(context_, 0.0f) != ENL_OK) return Fail(LastError("enl_context_update"));
     Capture(0.0f);
-    const double end = s_.duration - 1e-9;
+    const double end = s_.duration - kTimeTolerance;
     int reported = -1;
     while (now < end) {
-      while (next_event < s_.timeline.size() && s_.timeline[next_event].at <= now + 1e-9)
+      while (next_event < s_.timeline.size() && s_.timeline[next_event].at <= now + kTimeTolerance)
         Apply(s_.timeline[next_event++], now);
       MoveTargets(now);
       const float dt = clock.Next(now);
@@ -207,6 +211,11 @@ class Runner {
 
   void Apply(const Event& e, double now) {
     ++out_->events_applied;
+    if (e.kind == Event::Kind::kReloadProfile) {
+      std::string message;
+      if (!Reload(e, &message)) EventFailed(e, "profile " + e.profile, message);
+      return;
+    }
     for (const std::string& id : e.who) {
       const int32_t index = Index(id);
       Live& live = live_[static_cast<size_t>(index)];
@@ -298,8 +307,8 @@ class Runner {
         const enl_profile p = e.profile.empty() ? enl_profile{} : profiles_[e.profile];
         return call(enl_character_set_profile(context_, c, p), "profile");
       }
-      case K::kReloadProfile:
-        return Reload(e, message);
+      case K::kReloadProfile:  // applied once, in Apply
+        return true;
       case K::kPlace:
         live.position = e.point;
         live.yaw_deg = e.a;

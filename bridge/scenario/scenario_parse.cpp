@@ -441,7 +441,13 @@ class Parser {
       e.pointer = p;
       if (!v[i].contains("at")) return Fail(p, "an event needs \"at\" (seconds)");
       if (!Number(v[i]["at"], Child(p, "at"), 0.0, out_->duration, &e.at)) return false;
-      if (!DefaultWho(v[i], p, &e.who)) return false;
+      // A reload changes a profile, for every character on it: it names no one.
+      if (v[i].contains("reload_profile")) {
+        if (v[i].contains("who"))
+          return Fail(Child(p, "who"), "a reload changes the profile for every character on it: no \"who\"");
+      } else if (!DefaultWho(v[i], p, &e.who)) {
+        return false;
+      }
       std::string action;
       for (const auto& item : v[i].items()) {
         const std::string& key = item.key();

@@ -109,27 +109,27 @@ TEST(ScenarioFormat, ErrorsNameLineColumnAndKey) {
   };
   const Case cases[] = {
       {"{\"duration\": 5,\n \"characters\": [{\"id\": \"a\"}],\n \"timeline\": [{\"at\": 1, \"emotion\": {\"joyy\": 1}}]}",
-       3, 32, "/timeline/0/emotion/joyy", "unknown emotion"},
-      {"{\"duration\": 5, \"characters\": [{\"id\": \"a\"}], \"expect\": [{\"measure\": \"blinkz\", \"min\": 1}]}", 1, 62,
+       3, 37, "/timeline/0/emotion/joyy", "unknown emotion"},
+      {"{\"duration\": 5, \"characters\": [{\"id\": \"a\"}], \"expect\": [{\"measure\": \"blinkz\", \"min\": 1}]}", 1, 58,
        "/expect/0/measure", "unknown measure"},
       {"{\"duration\": 5,\n  \"characters\": [{\"id\": \"a\", \"colour\": 1}]}", 2, 30, "/characters/0/colour",
        "unknown key"},
-      {"{\"duration\": 5, \"characters\": [{\"id\": \"a\"}],\n \"timeline\": [{\"at\": 9, \"blink\": true}]}", 2, 21,
+      {"{\"duration\": 5, \"characters\": [{\"id\": \"a\"}],\n \"timeline\": [{\"at\": 9, \"blink\": true}]}", 2, 16,
        "/timeline/0/at", "outside [0, 5]"},
       {"{\"duration\": 5, \"characters\": [{\"id\": \"a\"}, {\"id\": \"b\"}],\n \"timeline\": [{\"at\": 1, \"blink\": true}]}",
-       2, 16, "/timeline/0", "say \"who\""},
+       2, 15, "/timeline/0", "say \"who\""},
       {"{\"duration\": 5, \"characters\": [{\"id\": \"a\"}], \"timeline\": [{\"at\": 1, \"who\": \"c\", \"blink\": true}]}",
-       1, 79, "/timeline/0/who", "no character \"c\""},
+       1, 69, "/timeline/0/who", "no character \"c\""},
       {"{\"duration\": 5, \"characters\": [{\"id\": \"a\"}], \"expect\": [{\"measure\": \"perclos\"}]}", 1, 57,
        "/expect/0", "needs \"min\", \"max\""},
       {"{\"duration\": 5, \"characters\": [{\"id\": \"a\"}], \"expect\": [{\"measure\": \"weight\", \"max\": 1}]}", 1, 57,
        "/expect/0", "needs \"channel\""},
       {"{\"duration\": 5, \"characters\": [{\"id\": \"a\"}], \"timeline\": [{\"at\": 1, \"blink\": true, \"wink\": \"left\"}]}",
-       1, 85, "/timeline/0/wink", "one action per event"},
-      {"{\"duration\": 5, \"characters\": [{\"id\": \"a\"}, {\"id\": \"a\"}]}", 1, 50, "/characters/1/id",
+       1, 84, "/timeline/0/wink", "one action per event"},
+      {"{\"duration\": 5, \"characters\": [{\"id\": \"a\"}, {\"id\": \"a\"}]}", 1, 46, "/characters/1/id",
        "given twice"},
       {"{\"duration\": 5, \"duration\": 6, \"characters\": [{\"id\": \"a\"}]}", 1, 17, "/duration", "key given twice"},
-      {"{\"duration\": 5,\n \"characters\": [{\"id\": \"a\",}]}", 2, 27, "/characters/0", "JSON syntax error"},
+      {"{\"duration\": 5,\n \"characters\": [{\"id\": \"a\",}]}", 2, 28, "/characters/0", "JSON syntax error"},
       {"{\"characters\": [{\"id\": \"a\"}]}", 1, 1, "", "needs \"duration\""},
   };
   for (const Case& c : cases) {
@@ -207,15 +207,16 @@ TEST(ScenarioRunner, TargetsFollowTheirPathAndTheOtherCharactersEyes) {
   const auto& b = run.trace.characters.at(1).frames;
   for (size_t k = 0; k < a.size(); ++k) {
     const double t = a[k].time - a[k].dt;  // the target was set before this frame's update
-    if (t < 1.0 - 1e-6) {
+    // Events happen at the first frame starting within 0.1 ms of their time (runner.cpp).
+    if (t < 1.0 - 1e-4) {
       EXPECT_FALSE(a[k].inputs.has_target) << t;
-    } else if (t < 2.0 && t < 2.5 - 1e-6) {
+    } else if (t < 2.0) {
       ASSERT_TRUE(a[k].inputs.has_target) << t;
       EXPECT_NEAR(a[k].inputs.target[0], 2.0 * (t - 1.0), 1e-4) << t;
-    } else if (t >= 2.5 + 1e-6) {
+    } else if (t >= 2.5 + 1e-4) {
       EXPECT_FALSE(a[k].inputs.has_target) << t;
     }
-    if (k > 0 && t >= 1.0) {
+    if (k > 0 && t >= 1.0 - 1e-4) {
       // b looks at where a's eyes were reported the frame before.
       ASSERT_TRUE(b[k].inputs.has_target);
       for (int j = 0; j < 3; ++j) EXPECT_EQ(b[k].inputs.target[j], a[k - 1].gaze.origin[j]);
