@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -272,32 +274,195 @@ TEST(DefaultProfile, SquintsAttenuateTheBlinkAsVrmBlend) {
   EXPECT_EQ(Outputs(EmotionAt(Emotion::kSurprise, 1.0f)).blink_suppression, 0.0f);
 }
 
-TEST(DefaultProfile, EveryOutputStaysInRangeForAnyState) {
-  uint32_t seed = 12345u;
+// ---- Sweeps: one input moved across its range, the others held at a random state --------
+
+// The inputs in ProfileInput's order, which is AffectTargets' order: fatigue, pain, the PAD
+// mood, then the emotions.
+constexpr int kInputs = kProfileInputCount;
+float& Input(AffectTargets& t, int input) {
+  switch (input) {
+    case 0:
+      return t.fatigue;
+    case 1:
+      return t.pain;
+    case 2:
+      return t.pleasure;
+    case 3:
+      return t.arousal;
+    case 4:
+      return t.dominance;
+    default:
+      return t.emotion[input - 5];
+  }
+}
+float InputMin(int input) { return input >= 2 && input <= 4 ? -1.0f : 0.0f; }
+std::string InputName(int input) {
+  return std::string(ProfileInputName(static_cast<ProfileInput>(input)));
+}
+
+// States a game produces: any mood, any fatigue and pain, a few emotions at once.
+AffectTargets RandomState(uint32_t& seed) {
   const auto next = [&seed] {
-    seed = seed * 1664525u + 1013904223u;
+    seed = seed * 1664525u + 1013904223u;  // Numerical Recipes' LCG: portable, enough here
     return static_cast<float>(seed >> 8) / static_cast<float>(1u << 24);
   };
-  for (int i = 0; i < 2000; ++i) {
-    AffectTargets t;
-    t.fatigue = next();
-    t.pain = next();
-    t.pleasure = 2.0f * next() - 1.0f;
-    t.arousal = 2.0f * next() - 1.0f;
-    t.dominance = 2.0f * next() - 1.0f;
-    for (float& e : t.emotion) e = next() < 0.3f ? next() : 0.0f;
-    const ProfileOutput o = Outputs(t);
-    for (int c = 0; c < animation::kMorphChannelCount; ++c) {
-      ASSERT_GE(o.face[c], 0.0f);
-      ASSERT_LE(o.face[c], 1.0f);
+  AffectTargets t;
+  for (int i = 0; i < 5; ++i) Input(t, i) = InputMin(i) + (1.0f - InputMin(i)) * next();
+  for (float& e : t.emotion) e = next() < 0.3f ? next() : 0.0f;
+  return t;
+}
+
+std::string Describe(AffectTargets t) {
+  std::string s;
+  for (int i = 0; i < kInputs; ++i) {
+    if (!s.empty()) s.append(", ");
+    s.append(InputName(i)).append(" ").append(std::to_string(Input(t, i)));
+  }
+  return s;
+}
+
+// Every output of ProfileOutput as one list, with its range: the face channels, the blink
+// suppression, then the drives.
+constexpr int kSweptOutputs = animation::kMorphChannelCount + 1 + kProfileDriveCount;
+float SweptOutput(const ProfileOutput& o, int i) {
+  if (i < animation::kMorphChannelCount) return o.face[i];
+  if (i == animation::kMorphChannelCount) return o.blink_suppression;
+  return o.drive[i - animation::kMorphChannelCount - 1];
+}
+std::string SweptName(int i) {
+  if (i == animation::kMorphChannelCount) return "blink_suppression";
+  const int output = i < animation::kMorphChannelCount ? i : i - 1;
+  return std::string(ProfileOutputName(output));
+}
+float SweptRange(int i) {
+  if (i <= animation::kMorphChannelCount) return 1.0f;
+  const int output = i - 1;
+  return ProfileOutputMax(output) - ProfileOutputMin(output);
+}
+
+// No pops. The affect layer moves the state smoothly, so the face stays smooth only if the
+// profile is continuous: a curve with a step ("constant" interpolation) or a near-vertical
+// segment would snap a channel at some state however gently the AI changes it. Sweeping
+// each input across its range in 1/256 steps, with the others at 150 random states, no
+// output may move faster than 2 x its range per unit of input (the default profile's
+// steepest face channel or drive is pain's lid closure, [0.5, 0.1] -> [1, 0.9] on
+// eyelid_baseline: 1.6 per unit), so a jump anywhere of more than 1-2 % of an output's
+// range fails. The blink suppression is the saturated sum of the squint channels, and pain
+// drives four of them at once (2 x 0.8 + 2 x 1 = 3.6 per unit): it gets 4.
+float MaxSlope(int swept) { return swept == animation::kMorphChannelCount ? 4.0f : 2.0f; }
+
+TEST(DefaultProfile, NoOutputJumpsWhenOneInputMovesALittle) {
+  constexpr int kStates = 150, kSteps = 256;
+  uint32_t seed = 12345u;
+  for (int input = 0; input < kInputs; ++input) {
+    const float lo = InputMin(input), step = (1.0f - lo) / kSteps;
+    float worst = 0.0f;
+    int worst_output = 0;
+    float worst_x = 0.0f;
+    AffectTargets worst_state;
+    for (int n = 0; n < kStates; ++n) {
+      AffectTargets t = RandomState(seed);
+      Input(t, input) = lo;
+      ProfileOutput previous = Outputs(t);
+      for (int k = 1; k <= kSteps; ++k) {
+        Input(t, input) = k == kSteps ? 1.0f : lo + step * static_cast<float>(k);
+        const ProfileOutput o = Outputs(t);
+        for (int i = 0; i < kSweptOutputs; ++i) {
+          // In output ranges per unit of input, over the output's own bound.
+          const float slope = std::fabs(SweptOutput(o, i) - SweptOutput(previous, i)) /
+                              (SweptRange(i) * step * MaxSlope(i));
+          if (slope > worst) {
+            worst = slope;
+            worst_output = i;
+            worst_x = Input(t, input);
+            worst_state = t;
+          }
+        }
+        previous = o;
+      }
     }
-    for (int d = 0; d < kProfileDriveCount; ++d) {
-      const int out = ProfileOutputIndex(static_cast<ProfileDrive>(d));
-      ASSERT_GE(o.drive[d], ProfileOutputMin(out)) << ProfileOutputName(out);
-      ASSERT_LE(o.drive[d], ProfileOutputMax(out)) << ProfileOutputName(out);
+    const float moved = worst * MaxSlope(worst_output) * step;  // of the output's range
+    EXPECT_LE(worst, 1.0f) << SweptName(worst_output) << " moves by " << moved
+                           << " of its range in one step of " << step << " as " << InputName(input)
+                           << " reaches " << worst_x << ", at " << Describe(worst_state);
+    std::printf("[no pops] %s: steepest %.3f of its bound, on %s\n", InputName(input).c_str(),
+                static_cast<double>(worst), SweptName(worst_output).c_str());
+  }
+}
+
+// What the profile promises, as a direction: more of an input never moves an output the
+// wrong way, whatever else the character feels (150 random states, each input swept in 64
+// steps). Sources are the profile's comments (mood/src/default_profile.cpp).
+struct Promise {
+  int input;
+  const char* output;
+  float (*measure)(const ProfileOutput&);
+  float direction;  // +1: never falls, -1: never rises
+};
+
+float Lids(const ProfileOutput& o) {
+  // The resting closure of both eyes (profile.h): max(eyeBlink, eyelid_baseline).
+  const float baseline = D(o, ProfileDrive::kEyelidBaseline);
+  return std::max(F(o, M::kEyeBlinkLeft), baseline) + std::max(F(o, M::kEyeBlinkRight), baseline);
+}
+
+TEST(DefaultProfile, MoreOfAStateNeverMovesItsSignsTheWrongWay) {
+  const auto input = [](const char* name) { return static_cast<int>(*FindProfileInput(name)); };
+  const Promise promises[] = {
+      // PSPI: pain 1 is PSPI 16, and a worse pain never reads as a milder one.
+      {input("pain"), "PSPI", Pspi, +1.0f},
+      // Hanging lids when tired (Sundelin 2013): more fatigue never opens the eyes...
+      {input("fatigue"), "lid closure", Lids, +1.0f},
+      // ...never raises the gaze, never slows blinking (sleep loss raises the rate).
+      {input("fatigue"), "gaze_pitch_offset_deg",
+       [](const ProfileOutput& o) { return D(o, ProfileDrive::kGazePitchOffsetDeg); }, -1.0f},
+      {input("fatigue"), "blink_rate_scale",
+       [](const ProfileOutput& o) { return D(o, ProfileDrive::kBlinkRateScale); }, +1.0f},
+      // Anxiety raises the breathing rate (Kato 2017): more arousal never slows it.
+      {input("arousal"), "breathing_rate",
+       [](const ProfileOutput& o) { return D(o, ProfileDrive::kBreathingRate); }, +1.0f},
+      // Anger, fear and pain clench the hands; relief loosens them.
+      {input("anger"), "grip_tension",
+       [](const ProfileOutput& o) { return D(o, ProfileDrive::kGripTension); }, +1.0f},
+      {input("fear"), "grip_tension",
+       [](const ProfileOutput& o) { return D(o, ProfileDrive::kGripTension); }, +1.0f},
+      {input("pain"), "grip_tension",
+       [](const ProfileOutput& o) { return D(o, ProfileDrive::kGripTension); }, +1.0f},
+      {input("relief"), "grip_tension",
+       [](const ProfileOutput& o) { return D(o, ProfileDrive::kGripTension); }, -1.0f},
+      // More joy never smiles less, on either side.
+      {input("joy"), "mouthSmileLeft",
+       [](const ProfileOutput& o) { return F(o, M::kMouthSmileLeft); }, +1.0f},
+      {input("joy"), "mouthSmileRight",
+       [](const ProfileOutput& o) { return F(o, M::kMouthSmileRight); }, +1.0f},
+  };
+  constexpr int kStates = 150, kSteps = 64;
+  constexpr float kRounding = 1e-5f;  // float evaluation of the curves, in output units
+  uint32_t seed = 777u;
+  std::vector<AffectTargets> states;
+  for (int n = 0; n < kStates; ++n) states.push_back(RandomState(seed));
+  for (const Promise& p : promises) {
+    float worst = 0.0f;  // the largest move the wrong way
+    std::string where;
+    for (AffectTargets t : states) {
+      const float lo = InputMin(p.input);
+      Input(t, p.input) = lo;
+      float previous = p.measure(Outputs(t));
+      for (int k = 1; k <= kSteps; ++k) {
+        const float x = lo + (1.0f - lo) * static_cast<float>(k) / kSteps;
+        Input(t, p.input) = x;
+        const float value = p.measure(Outputs(t));
+        const float wrong_way = -p.direction * (value - previous);
+        if (wrong_way > worst) {
+          worst = wrong_way;
+          where = InputName(p.input) + " " + std::to_string(x) + " at " + Describe(t);
+        }
+        previous = value;
+      }
     }
-    ASSERT_GE(o.blink_suppression, 0.0f);
-    ASSERT_LE(o.blink_suppression, 1.0f);
+    EXPECT_LE(worst, kRounding) << p.output << (p.direction > 0 ? " falls" : " rises") << " by "
+                                << worst << " as " << InputName(p.input) << " rises, reaching "
+                                << where;
   }
 }
 
