@@ -166,3 +166,32 @@ if(TARGET enliven_cli)
     -o "${CMAKE_CURRENT_BINARY_DIR}/output/talking.glb")
   set_tests_properties(cli.bake_scenario PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*talking_a.glb: a, [0-9]+ frames.*talking_b.glb: b")
 endif()
+
+# The soak (docs/testing.md, "Soak"; issue 12): a seeded random game-AI script through the
+# C API on two contexts, one updated on 1 thread and one in ranges on 2, compared bit for
+# bit and checked every frame. `make soak` runs the long one; here a short one, and the same
+# program made to differ on purpose, which must fail and say where.
+if(NOT TARGET CLI11::CLI11)
+  find_package(CLI11 CONFIG REQUIRED)
+endif()
+find_package(Threads REQUIRED)
+add_executable(enliven_soak soak/soak.cpp)
+target_link_libraries(enliven_soak PRIVATE enliven CLI11::CLI11 Threads::Threads enliven_warnings)
+target_include_directories(enliven_soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set(_soak_assets "")
+if(ENLIVEN_ASSETS_DIR)
+  set(_soak_assets --assets "${ENLIVEN_ASSETS_DIR}")
+endif()
+add_test(NAME soak.short COMMAND enliven_soak --characters 50 --seconds 60 ${_soak_assets} --quiet)
+# exit code 1 and the report: the frame, the time, the character and the channel.
+foreach(_inject dt seed bad-value)
+  add_test(NAME soak.fails_on_injected_${_inject} COMMAND sh -c
+    "\"$<TARGET_FILE:enliven_soak>\" --characters 8 --seconds 20 --inject-at 10 --inject ${_inject} --quiet; echo \"soak exit code $?\"")
+endforeach()
+set(_soak_report "soak: FAIL at frame [0-9]+, t = 1[0-9][.][0-9]+ s: character [0-9]+ \\(handle")
+set_tests_properties(soak.fails_on_injected_dt PROPERTIES PASS_REGULAR_EXPRESSION
+  "${_soak_report}[^\n]*\\): (morph weight|bone) [0-9]+ '[^']+' [^\n]*differs: [^\n]* on 2 threads\nsoak exit code 1")
+set_tests_properties(soak.fails_on_injected_seed PROPERTIES PASS_REGULAR_EXPRESSION
+  "${_soak_report}[^\n]*seeded differently in context B\\): (morph weight|bone) [0-9]+ '[^']+' [^\n]*differs[^\n]*\nsoak exit code 1")
+set_tests_properties(soak.fails_on_injected_bad-value PROPERTIES PASS_REGULAR_EXPRESSION
+  "${_soak_report}[^\n]*\\): morph weight 0 '[^']+' is nan, outside \\[0, 1\\]\nsoak exit code 1")
