@@ -7,6 +7,8 @@
 #               FUZZ_SECONDS (default 60) on its corpus
 #   make sanitize  every test under ASan+UBSan (build-asan/), the threaded ones under TSan
 #                  (build-tsan/); scripts/sanitize.sh, docs/testing.md
+#   make soak   the long soak: 200 characters x 1000 s, then 2 characters x 24 h simulated,
+#               1 thread vs 2 compared bit for bit (docs/testing.md, "Soak")
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 # Third-party test models beside the project (shared/assets); tests skip without them.
@@ -15,7 +17,7 @@ ASSETS_DIR ?= $(abspath $(wildcard ../shared/assets))
 FUZZ_BUILD_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
 
-.PHONY: demo test build-demo build-test bench fuzz sanitize clean
+.PHONY: demo test build-demo build-test bench fuzz sanitize soak build-soak clean
 
 demo: build-demo
 	$(BUILD_DIR)/demos/enliven_demo --out-dir $(BUILD_DIR)/demo
@@ -36,6 +38,19 @@ build-test:
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DENLIVEN_BUILD_TESTS=ON \
 	  -DENLIVEN_BUILD_BENCHMARKS=ON -DENLIVEN_ASSETS_DIR="$(ASSETS_DIR)"
 	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# The real rigs of ASSETS_DIR join the built-in one when that folder exists. Both parts run
+# at 60 fps; measured times are in docs/testing.md.
+SOAK_ASSETS = $(if $(ASSETS_DIR),--assets "$(ASSETS_DIR)")
+soak: build-soak
+	$(BUILD_DIR)/tests/enliven_soak --characters 200 --seconds 1000 --fps 60 $(SOAK_ASSETS)
+	$(BUILD_DIR)/tests/enliven_soak --characters 2 --seconds 86400 --fps 60 $(SOAK_ASSETS)
+
+build-soak:
+	BUILD_DIR=$(BUILD_DIR) scripts/install-deps.sh test
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DENLIVEN_BUILD_TESTS=ON \
+	  -DENLIVEN_ASSETS_DIR="$(ASSETS_DIR)"
+	cmake --build $(BUILD_DIR) --target enliven_soak -j $(JOBS)
 
 fuzz:
 	BUILD_DIR=$(FUZZ_BUILD_DIR) FUZZ_SECONDS=$(FUZZ_SECONDS) ASSETS_DIR="$(ASSETS_DIR)" \
