@@ -23,9 +23,28 @@ struct ScenarioOptions {
   std::string trace_dir;  // write FOLDER/NAME.csv of each run
   std::vector<std::string> columns;
   bool quiet = false;     // only failures and the summary
+  bool list = false;      // print the measures and invariants (docs/scenarios.md's tables)
 };
 
+// The measures and invariants as Markdown tables, from the same table the parser uses.
+int ListMeasures() {
+  const char* kinds[] = {"per frame", "per event", "per window"};
+  std::printf("| measure | kind | unit | parameter | how it is computed |\n| --- | --- | --- | --- | --- |\n");
+  for (const scenario::MeasureInfo& m : scenario::MeasureNames())
+    std::printf("| `%s` | %s | %s | %s | %s |\n", m.name, kinds[static_cast<int>(m.kind)], m.unit, m.needs,
+                m.summary);
+  std::printf("\n| invariant | what must hold on every frame of the window |\n| --- | --- |\n");
+  for (const scenario::InvariantInfo& i : scenario::InvariantNames())
+    std::printf("| `%s` | %s |\n", i.name, i.summary);
+  return 0;
+}
+
 int RunScenarios(const ScenarioOptions& o) {
+  if (o.list) return ListMeasures();
+  if (o.files.empty()) {
+    std::fprintf(stderr, "enliven scenario: give one or more scenario files (or --list-measures)\n");
+    return 1;
+  }
   const std::string assets = AssetsDir(o.assets);
   int passed = 0, failed = 0, skipped = 0;
   for (const std::string& file : o.files) {
@@ -74,7 +93,8 @@ int RunScenarios(const ScenarioOptions& o) {
 Command AddScenarioCommand(CLI::App& app) {
   auto o = std::make_shared<ScenarioOptions>();
   CLI::App* cmd = app.add_subcommand("scenario", "Run scenario files and check their expectations (docs/scenarios.md)");
-  cmd->add_option("files", o->files, "Scenario files (.json)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("files", o->files, "Scenario files (.json)")->check(CLI::ExistingFile);
+  cmd->add_flag("--list-measures", o->list, "Print every measure and invariant with how it is computed (Markdown)");
   cmd->add_option("--assets", o->assets, "Folder that ${ENLIVEN_ASSETS} stands for (default: $ENLIVEN_ASSETS_DIR)");
   cmd->add_option("--trace-dir", o->trace_dir, "Write each run's trace as FOLDER/NAME.csv");
   cmd->add_option("--columns", o->columns, "Trace columns, CHARACTER.MEASURE[PARAM] (default: eyelids, breathing, head, eyes, inputs)")

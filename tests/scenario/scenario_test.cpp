@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "expectations.h"
@@ -151,8 +153,16 @@ TEST(ScenarioFormat, AFolderOrAMissingFileIsAClearError) {
   EXPECT_NE(e.message.find("cannot be read"), std::string::npos) << e.message;
 }
 
-// Every scenario of the suite parses, says where its figures come from and has a check.
+std::string ReadDoc(const char* path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Every scenario of the suite parses, says where its figures come from, has a check and is
+// listed in docs/scenarios.md.
 TEST(ScenarioFormat, EverySuiteFileParses) {
+  const std::string doc = ReadDoc(ENLIVEN_SOURCE_DIR "/docs/scenarios.md");
+  ASSERT_FALSE(doc.empty());
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(ENLIVEN_SOURCE_DIR "/tests/scenarios")) {
     if (entry.path().extension() != ".json") continue;
@@ -163,8 +173,22 @@ TEST(ScenarioFormat, EverySuiteFileParses) {
         << FormatScenarioError(e);
     EXPECT_FALSE(s.about.empty()) << entry.path();
     EXPECT_FALSE(s.expectations.empty()) << entry.path();
+    std::string quoted = "`";
+    quoted.append(entry.path().filename().string()).append("`");
+    EXPECT_NE(doc.find(quoted), std::string::npos)
+        << entry.path() << " is not in docs/scenarios.md's suite table";
   }
   EXPECT_GE(files, 30);
+}
+
+// docs/scenarios.md's tables are `enliven scenario --list-measures`: every measure and
+// invariant the parser knows is documented there.
+TEST(ScenarioFormat, EveryMeasureIsDocumented) {
+  const std::string doc = ReadDoc(ENLIVEN_SOURCE_DIR "/docs/scenarios.md");
+  for (const MeasureInfo& m : MeasureNames())
+    EXPECT_NE(doc.find(std::string("| `").append(m.name).append("` |")), std::string::npos) << m.name;
+  for (const InvariantInfo& i : InvariantNames())
+    EXPECT_NE(doc.find(std::string("| `").append(i.name).append("` |")), std::string::npos) << i.name;
 }
 
 RunResult MustRun(const Scenario& s) {
