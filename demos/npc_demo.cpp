@@ -20,6 +20,7 @@
 #include "enliven/animation/blink_metrics.h"
 #include "enliven/enliven.h"
 #include "phase_meter.h"
+#include "plot.h"
 
 namespace {
 
@@ -261,6 +262,7 @@ int main(int argc, char** argv) {
       for (int k = 0; k < kGazeColumns; ++k) out << ',' << gaze_columns[f * kGazeColumns + k];
       out << '\n';
     }
+    out.close();  // complete on disk before gnuplot reads it
     if (!out) {
       std::fprintf(stderr, "enliven_demo: cannot write %s\n", csv.c_str());
       return 1;
@@ -268,6 +270,23 @@ int main(int argc, char** argv) {
     std::printf("wrote %s (%zu frames at %d fps, animated glTF)\n", glb.c_str(),
                 frame_times.size(), opt.fps);
     std::printf("wrote %s (%u channels over time)\n", csv.c_str(), morph_count);
+    // A plot of the run, so a person can look instead of reading numbers (docs/cli.md).
+    enliven::scenario::PlotRequest plot;
+    plot.csv_path = csv;
+    plot.out_path = opt.out_dir + "/enliven_demo.svg";
+    plot.title = "Enliven demo: the built-in character through calm, joy, anger, pain, exhausted";
+    plot.panels = {
+        {"eyelids", {"eyeBlinkLeft", "eyeBlinkRight"}, {}, {}, "weight"},
+        {"head and gaze (limits +-60)", {"head_yaw_deg", "head_pitch_deg", "gaze_yaw_deg"}, {}, {-60.0, 60.0}, "deg"},
+        {"face", {"mouthSmileLeft", "cheekSquintLeft", "browDownLeft", "eyeSquintLeft", "noseSneerLeft"}, {}, {}, "weight"},
+        {"AI state", {"fatigue", "pain", "joy", "anger", "effective_arousal"}, {}, {}, ""},
+    };
+    std::string plot_error;
+    if (!enliven::scenario::Plot(plot, &plot_error)) {
+      std::fprintf(stderr, "enliven_demo: plot: %s\n", plot_error.c_str());
+      return 1;
+    }
+    std::printf("wrote %s (eyelids, head, face and AI state over time)\n", plot.out_path.c_str());
   }
   std::printf("simulated %.0f s at %d updates/s, seed %llu\n", opt.seconds, opt.sim_rate,
               static_cast<unsigned long long>(opt.seed));
