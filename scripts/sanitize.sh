@@ -23,8 +23,9 @@ if [[ -z "$assets_dir" && -d ../shared/assets ]]; then
   assets_dir="$(cd ../shared/assets && pwd)"
 fi
 # The threaded tests (grep the tests for std::thread): the expression evaluators on two
-# threads, and enl_context_update_range over two ranges of one context on two threads.
-tsan_filter="${TSAN_FILTER:-OnTwoThreads}"
+# threads, enl_context_update_range over two ranges of one context on two threads, and the
+# short soak (a random game-AI script, ranges split anew every frame on 2 threads).
+tsan_filter="${TSAN_FILTER:-OnTwoThreads|^soak[.]short$}"
 # -O1: about 3x faster to run than -O0 under ASan, and the reports keep their lines.
 sanitize_flags="-O1 -g"
 
@@ -56,12 +57,12 @@ stage() {
   return $rc
 }
 
-# configure DIR SANITIZERS: a sanitizer build of the libraries, tests and demo (no benchmark,
-# no command line tool: no test runs them).
+# configure DIR SANITIZERS: a sanitizer build of the libraries, tests, demo and command line
+# (the scenario suite runs through it); no benchmark (no test runs it).
 configure() {
   cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="$sanitize_flags" \
     -DCMAKE_C_FLAGS_DEBUG="$sanitize_flags" -DENLIVEN_SANITIZE="$2" \
-    -DENLIVEN_BUILD_TESTS=ON -DENLIVEN_BUILD_BENCHMARKS=OFF -DENLIVEN_BUILD_TOOLS=OFF \
+    -DENLIVEN_BUILD_TESTS=ON -DENLIVEN_BUILD_BENCHMARKS=OFF -DENLIVEN_BUILD_TOOLS=ON \
     -DENLIVEN_BUILD_DEMOS=ON -DENLIVEN_ASSETS_DIR="$assets_dir" \
     -DENLIVEN_GLTF_VALIDATOR_MODULES="$validator_modules"
 }
@@ -72,7 +73,7 @@ asan_build() {
 
 tsan_build() {
   configure "$tsan_dir" thread &&
-    cmake --build "$tsan_dir" -j "$jobs" --target animation_tests bridge_tests
+    cmake --build "$tsan_dir" -j "$jobs" --target animation_tests bridge_tests enliven_soak
 }
 
 # GltfIoBadInput.OutOfMemoryIsItsOwnKind caps a child's address space so that the importer's
