@@ -138,7 +138,7 @@ RigDesc GenerateDefaultCharacterDesc() {
     desc.morph_names.push_back(target.name);
     mesh.targets.push_back(std::move(target));
   }
-  desc.mesh = std::move(mesh);
+  desc.mesh = std::make_shared<const MeshData>(std::move(mesh));
   return desc;
 }
 
@@ -149,7 +149,22 @@ RigDesc MakeDefaultCharacterDesc() {
   // about 280 ms per call in release, and the result never changes: it is made once per
   // process and copied. A function-local static is initialised once even when several
   // threads call at once, and again on the next call if generation throws (bad_alloc).
-  static const RigDesc kDesc = GenerateDefaultCharacterDesc();
+  // The copy shares the mesh (RigDesc::mesh), and its bones are already in Rig::Build's
+  // order (parents first), so that building a rig from it never copies the ~31 MB mesh to
+  // renumber its joints: enl_rig_create_builtin is then a fraction of a millisecond.
+  static const RigDesc kDesc = [] {
+    RigDesc generated = GenerateDefaultCharacterDesc();
+    Rig rig;
+    std::string error;
+    if (!Rig::Build(generated, &rig, &error)) return generated;  // the rig tests say why
+    RigDesc sorted;
+    sorted.name = rig.name();
+    sorted.bones.assign(rig.bones().begin(), rig.bones().end());
+    sorted.morph_names.assign(rig.morph_names().begin(), rig.morph_names().end());
+    sorted.mesh = rig.shared_mesh();
+    sorted.source = rig.source();
+    return sorted;
+  }();
   return kDesc;
 }
 

@@ -107,9 +107,16 @@ bool Rig::Build(RigDesc desc, Rig* out, std::string* error) {
   if (desc.mesh) {
     std::string why = ValidateMesh(*desc.mesh, n, desc.morph_names.size());
     if (!why.empty()) return fail(why);
-    for (glm::u16vec4& j : desc.mesh->joints)
-      for (int k = 0; k < 4; ++k)
-        if (j[k] < n) j[k] = static_cast<uint16_t>(new_index[j[k]]);
+    // The mesh is shared: it is copied only when sorting the bones renumbers its joints.
+    bool renumbered = false;
+    for (size_t i = 0; i < n && !renumbered; ++i) renumbered = new_index[i] != static_cast<int32_t>(i);
+    if (renumbered) {
+      auto copy = std::make_shared<MeshData>(*desc.mesh);
+      for (glm::u16vec4& j : copy->joints)
+        for (int k = 0; k < 4; ++k)
+          if (j[k] < n) j[k] = static_cast<uint16_t>(new_index[j[k]]);
+      desc.mesh = std::move(copy);
+    }
   }
 
   Rig rig;

@@ -127,7 +127,7 @@ RigDesc MakeBoxRigDesc() {
     if ((i & 2) && (i & 4)) blink.position_deltas[i] = {0.0f, -0.03f, 0.0f};
   }
   mesh.targets = {smile, blink};
-  d.mesh = std::move(mesh);
+  d.mesh = std::make_shared<const MeshData>(std::move(mesh));
   return d;
 }
 
@@ -151,14 +151,15 @@ RigDesc MakeTwoRootRigDesc() {
   mesh.weights = {{0.3f, 0.3f, 0, 0}, {1, 0, 0, 0}, {0.5f, 0.2f, 0.2f, 0.1f}};
   mesh.indices = {0, 1, 2};
   mesh.targets = {{"pout", {{0, 0, 0.01f}, {0, 0, 0}, {0, 0, 0}}, {}}};
-  d.mesh = std::move(mesh);
+  d.mesh = std::make_shared<const MeshData>(std::move(mesh));
   return d;
 }
 
 // The box with two more targets: "still" moves nothing, "swell" moves every vertex.
 RigDesc MakeBoxWithStillAndSwellDesc() {
   RigDesc d = MakeBoxRigDesc();
-  MeshData& mesh = *d.mesh;
+  auto edited = std::make_shared<MeshData>(*d.mesh);
+  MeshData& mesh = *edited;
   const size_t n = mesh.vertex_count();
   MorphTarget still{"still", std::vector<glm::vec3>(n), std::vector<glm::vec3>(n)};
   MorphTarget swell{"swell", {}, std::vector<glm::vec3>(n)};
@@ -168,6 +169,7 @@ RigDesc MakeBoxWithStillAndSwellDesc() {
   }
   d.morph_names.insert(d.morph_names.end(), {"still", "swell"});
   mesh.targets.insert(mesh.targets.end(), {still, swell});
+  d.mesh = std::move(edited);
   return d;
 }
 
@@ -199,7 +201,7 @@ RigDesc MakeLongStripRigDesc() {
     curl.normal_deltas[v] = {0.0f, -0.1f, 0.0f};
   }
   mesh.targets = {curl};
-  d.mesh = std::move(mesh);
+  d.mesh = std::make_shared<const MeshData>(std::move(mesh));
   return d;
 }
 
@@ -265,7 +267,7 @@ Rig RoundTrip(const Rig& rig, const std::string& file) {
   RigDesc desc;
   EXPECT_TRUE(LoadRigDescFromGltfFile(path, &desc, &error)) << error;
   EXPECT_EQ(desc.name, fs::path(file).stem().string());
-  EXPECT_FALSE(desc.mesh.has_value()) << "geometry is not imported";
+  EXPECT_EQ(desc.mesh, nullptr) << "geometry is not imported";
   return BuildRig(std::move(desc));
 }
 
@@ -549,7 +551,7 @@ TEST(GltfIo, SparseIndicesAre32BitPast65535Vertices) {
 TEST(GltfIo, DefaultCharacterRoundTrip) {
   RigDesc desc = MakeDefaultCharacterDesc();
   if (desc.bones.empty()) GTEST_SKIP() << "the built-in character has no bones yet";
-  ASSERT_TRUE(desc.mesh.has_value()) << "the built-in character is documented as skinned";
+  ASSERT_NE(desc.mesh, nullptr) << "the built-in character is documented as skinned";
   const Rig rig = BuildRig(std::move(desc));
   ExpectSameRig(rig, RoundTrip(rig, "default_character.glb"));
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -122,7 +123,9 @@ struct RigDesc {
   std::string name;
   std::vector<Bone> bones;
   std::vector<std::string> morph_names;  ///< Unique morph-target names.
-  std::optional<MeshData> mesh;          ///< Optional skinned geometry (bake only).
+  /// Optional skinned geometry (bake only). Shared and immutable: copying a desc or a rig
+  /// (the built-in character's is ~31 MB of morph deltas) copies a pointer, not the mesh.
+  std::shared_ptr<const MeshData> mesh;
   RigSource source;                      ///< What the file said (glTF/VRM imports).
 };
 
@@ -139,7 +142,9 @@ class Rig {
   const std::string& name() const { return name_; }
   std::span<const Bone> bones() const { return bones_; }
   std::span<const std::string> morph_names() const { return morph_names_; }
-  const MeshData* mesh() const { return mesh_ ? &*mesh_ : nullptr; }
+  const MeshData* mesh() const { return mesh_.get(); }
+  /// The same mesh, shared (null without one): a desc made from this rig needs no copy.
+  const std::shared_ptr<const MeshData>& shared_mesh() const { return mesh_; }
   const RigSource& source() const { return source_; }
 
   /// Exact-name lookups; -1 when absent. For binding and tools, never per frame.
@@ -153,7 +158,7 @@ class Rig {
   std::string name_;
   std::vector<Bone> bones_;
   std::vector<std::string> morph_names_;
-  std::optional<MeshData> mesh_;
+  std::shared_ptr<const MeshData> mesh_;
   RigSource source_;
 };
 
