@@ -16,6 +16,8 @@ ASSETS_DIR ?= $(abspath $(wildcard ../shared/assets))
 
 FUZZ_BUILD_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
+# FUZZ_RUNS=N: N inputs per target with a fixed seed instead (CI's reproducible smoke).
+FUZZ_RUNS ?=
 
 .PHONY: demo test build-demo build-test bench fuzz sanitize soak build-soak clean
 
@@ -53,7 +55,7 @@ build-soak:
 	cmake --build $(BUILD_DIR) --target enliven_soak -j $(JOBS)
 
 fuzz:
-	BUILD_DIR=$(FUZZ_BUILD_DIR) FUZZ_SECONDS=$(FUZZ_SECONDS) ASSETS_DIR="$(ASSETS_DIR)" \
+	BUILD_DIR=$(FUZZ_BUILD_DIR) FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_RUNS=$(FUZZ_RUNS) ASSETS_DIR="$(ASSETS_DIR)" \
 	  JOBS=$(JOBS) scripts/fuzz-smoke.sh
 
 sanitize:

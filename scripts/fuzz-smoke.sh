@@ -8,6 +8,9 @@
 #   FUZZ_SECONDS=600 scripts/fuzz-smoke.sh fuzz_gltf
 # BUILD_DIR (default build-fuzz), ASSETS_DIR (the third-party models that seed fuzz_gltf;
 # default ../shared/assets when it exists), JOBS (default nproc).
+# FUZZ_RUNS=N runs each target for N inputs with a fixed seed instead of for a time: the
+# same inputs on every machine, so CI's smoke stage is reproducible (a finding there can be
+# replayed exactly); by time, each run explores new inputs.
 set -euo pipefail
 
 cd "$(dirname "$0")/.."
@@ -26,12 +29,18 @@ CC=clang-14 CXX=clang++-14 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWith
 cmake --build "$build_dir" --target fuzzers -j "$jobs"
 
 fuzz_dir="$build_dir/tests/fuzz"
+if [[ -n "${FUZZ_RUNS:-}" ]]; then budget_label="$FUZZ_RUNS inputs (seed 1)"; else budget_label="$seconds s"; fi
 mkdir -p "$fuzz_dir/crashes"
 for t in "${targets[@]}"; do
-  echo "fuzz-smoke: $t for ${seconds} s"
+  echo "fuzz-smoke: $t for $budget_label"
   # -rss_limit_mb: the glTF target holds whole models; 4 GB is libFuzzer's ASan-sized cap.
   rc=0
-  "$fuzz_dir/$t" -max_total_time="$seconds" -print_final_stats=1 -rss_limit_mb=4096 \
+  if [[ -n "${FUZZ_RUNS:-}" ]]; then
+    budget=(-runs="$FUZZ_RUNS" -seed=1)
+  else
+    budget=(-max_total_time="$seconds")
+  fi
+  "$fuzz_dir/$t" "${budget[@]}" -print_final_stats=1 -rss_limit_mb=4096 \
     -artifact_prefix="$fuzz_dir/crashes/$t-" "$fuzz_dir/corpus/$t" >"$fuzz_dir/$t.log" 2>&1 || rc=$?
   grep -E "^#[0-9]+[[:space:]]+DONE|^stat::number_of_executed_units|^stat::average_exec_per_sec|ERROR:|SUMMARY:|violated" \
     "$fuzz_dir/$t.log" || true
@@ -40,4 +49,4 @@ for t in "${targets[@]}"; do
     exit 1
   fi
 done
-echo "fuzz-smoke: every target ran ${seconds} s without a finding"
+echo "fuzz-smoke: every target ran $budget_label without a finding"
