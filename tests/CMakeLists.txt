@@ -188,29 +188,46 @@ endif()
 
 # The soak (docs/testing.md, "Soak"; issue 12): a seeded random game-AI script through the
 # C API on two contexts, one updated on 1 thread and one in ranges on 2, compared bit for
-# bit and checked every frame. `make soak` runs the long one; here a short one, and the same
-# program made to differ on purpose, which must fail and say where.
+# bit and checked every frame, no channel stuck, the first and the last hour's figures
+# equal, a replay bit-identical. `make soak` runs the long one; here a short one (replayed),
+# simulated hours for the hours' figures, and the same program made to fail on purpose,
+# which must say where.
 if(NOT TARGET CLI11::CLI11)
   find_package(CLI11 CONFIG REQUIRED)
 endif()
 find_package(Threads REQUIRED)
-add_executable(enliven_soak soak/soak.cpp)
+add_executable(enliven_soak soak/soak.cpp soak/soak_checks.cpp)
 target_link_libraries(enliven_soak PRIVATE enliven CLI11::CLI11 Threads::Threads enliven_warnings)
 target_include_directories(enliven_soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set(_soak_assets "")
 if(ENLIVEN_ASSETS_DIR)
   set(_soak_assets --assets "${ENLIVEN_ASSETS_DIR}")
 endif()
-add_test(NAME soak.short COMMAND enliven_soak --characters 50 --seconds 60 ${_soak_assets} --quiet)
+add_test(NAME soak.short COMMAND enliven_soak --characters 50 --seconds 60 ${_soak_assets} --replay --quiet)
+# The hours' figures need many clusters of each rig: 16 characters on the built-in rig
+# alone, 2.5 h at 30 fps (about 30 s on 2 cores).
+set(_soak_hours --characters 16 --seconds 9000 --fps 30)
+list(JOIN _soak_hours " " _soak_hours_text)
+add_test(NAME soak.hours COMMAND enliven_soak ${_soak_hours} --quiet)
 # exit code 1 and the report: the frame, the time, the character and the channel.
-foreach(_inject dt seed bad-value)
+foreach(_inject dt seed bad-value replay)
   add_test(NAME soak.fails_on_injected_${_inject} COMMAND sh -c
     "\"$<TARGET_FILE:enliven_soak>\" --characters 8 --seconds 20 --inject-at 10 --inject ${_inject} --quiet; echo \"soak exit code $?\"")
 endforeach()
+add_test(NAME soak.fails_on_injected_stuck COMMAND sh -c
+  "\"$<TARGET_FILE:enliven_soak>\" --characters 8 --seconds 60 --stuck-window 20 --inject-at 10 --inject stuck --quiet; echo \"soak exit code $?\"")
+add_test(NAME soak.fails_on_injected_drift COMMAND sh -c
+  "\"$<TARGET_FILE:enliven_soak>\" ${_soak_hours_text} --inject drift --quiet; echo \"soak exit code $?\"")
 set(_soak_report "soak: FAIL at frame [0-9]+, t = 1[0-9][.][0-9]+ s: character [0-9]+ \\(handle")
 set_tests_properties(soak.fails_on_injected_dt PROPERTIES PASS_REGULAR_EXPRESSION
   "${_soak_report}[^\n]*\\): (morph weight|bone) [0-9]+ '[^']+' [^\n]*differs: [^\n]* on 2 threads\nsoak exit code 1")
 set_tests_properties(soak.fails_on_injected_seed PROPERTIES PASS_REGULAR_EXPRESSION
   "${_soak_report}[^\n]*seeded differently in context B\\): (morph weight|bone) [0-9]+ '[^']+' [^\n]*differs[^\n]*\nsoak exit code 1")
+set_tests_properties(soak.fails_on_injected_replay PROPERTIES PASS_REGULAR_EXPRESSION
+  "soak: FAIL at frame [0-9]+, t = 1[0-9][.][0-9]+ s: the replay differs from the first run: digest [0-9a-f]+ at frame [0-9]+, the first run's [0-9a-f]+ at frame [0-9]+ [^\n]*\nsoak exit code 1")
+set_tests_properties(soak.fails_on_injected_stuck PROPERTIES PASS_REGULAR_EXPRESSION
+  "soak: FAIL at frame [0-9]+, t = [0-9.]+ s: character [0-9]+ \\(handle[^\n]*\\): (breathing bone|head rotation|left eye's blink|right eye's blink) \\([^\n]*\\) stuck: it has moved by no more than [^\n]* since t = 1[0-9][.][0-9]+ s, 2[0-9][.][0-9] s \\(window 20 s\\)[^\n]*\nsoak exit code 1")
+set_tests_properties(soak.fails_on_injected_drift PROPERTIES PASS_REGULAR_EXPRESSION
+  "soak: FAIL at frame [0-9]+, t = 9000[.][0-9]+ s: the pose's figures differ between the first and the last hour: [^\n]*weight builtin 'eyeBlinkLeft' [^\n]*\nsoak exit code 1")
 set_tests_properties(soak.fails_on_injected_bad-value PROPERTIES PASS_REGULAR_EXPRESSION
   "${_soak_report}[^\n]*\\): morph weight 0 '[^']+' is nan, outside \\[0, 1\\]\nsoak exit code 1")

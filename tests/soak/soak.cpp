@@ -10,7 +10,11 @@
 // in [0, 1], rotations unit, translations and scales finite. The first difference or bad
 // value stops the run with the character, the time and the channel (exit 1). Heap
 // allocations during updates and pose reads are counted, on the global heap and through
-// the contexts' allocator hooks, and must be zero.
+// the contexts' allocator hooks, and must be zero. Over the whole run no channel Enliven
+// animates all the time (blinks, breathing, the head) may stay still for a window, the
+// pose figures of the first and the last simulated hour must agree within their noise
+// (soak_checks.h), and with --replay the whole script runs again in fresh contexts and
+// must give the same digest.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
@@ -25,14 +29,20 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <limits>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "enliven/enliven.h"
+#include "soak/soak_checks.h"
 #include "support/allocation_counter.h"
 
 namespace {
+
+using enliven::soak::HourStats;
+using enliven::soak::RigChannels;
 
 constexpr float kPi = 3.14159265358979f;
 // The rigs from an assets folder (shared/assets, docs/testing.md): the five real rigs the
@@ -80,7 +90,18 @@ struct Options {
   std::string inject;
   double inject_at = -1.0;
   bool quiet = false;
+  double stuck_window = 600.0;
+  bool replay = false;
 };
+
+/// A run's digest every kCheckpointEvery checked frames, for the replay to find where it
+/// first differs.
+struct Checkpoint {
+  int64_t frame;
+  double time;
+  uint64_t digest;
+};
+constexpr int64_t kCheckpointEvery = 64;
 
 /// The contexts' allocator hook: counts the allocations made while `counting` is set.
 struct HookCounter {
@@ -166,6 +187,22 @@ struct Slot {
   bool moving_target = false;
   float target_phase = 0, target_speed = 0, target_radius = 0, target_height = 0;
   bool alive = true;
+
+  // What the script has set that may legitimately hold a channel still (the stuck watch's
+  // excuses): the base blink rate per minute, the blink_rate_scale override (-1: none),
+  // the idle noise amplitude and the breathing depth it gave.
+  float blink_rate = 15.0f, blink_scale = -1.0f, idle_amplitude = 1.0f, breathing_depth = 1.0f;
+  enliven::soak::StuckWatch watch;
+  // Pose events for the hour figures: a blink is both lids closing past 0.5 (armed again
+  // below 0.45), a breath the breastbone's swell falling below 0.3 of its peak (armed
+  // again once it has risen from its trough by 0.1 of that peak).
+  bool lids_open = true, inhaling = false;
+  float swell_peak = 0.0f, last_swell_peak = 0.0f, swell_trough = 0.0f;
+  double last_sample = 0.0;
+  // --inject stuck: the pose the checker is shown for this character from then on.
+  bool held = false;
+  std::vector<float> held_weights;
+  std::vector<enl_bone_pose> held_poses;
 };
 
 // Valid profile texts for hot reloads, and texts that must be refused.
@@ -254,11 +291,16 @@ constexpr double kEventsPerSecond = 0.6;
 
 class Soak {
  public:
-  explicit Soak(const Options& options)
+  /// A first run records its checkpoints into `record`; a replay compares with `expect`
+  /// (either may be null).
+  Soak(const Options& options, std::vector<Checkpoint>* record,
+       const std::vector<Checkpoint>* expect)
       : opt_(options),
         script_(options.seed),
         split_(options.seed ^ 0x5EEDull),
-        workers_(options.threads) {}
+        workers_(options.threads),
+        record_(record),
+        expect_(expect) {}
   ~Soak() {
     for (enl_context* c : ctx_) enl_context_destroy(c);
   }
@@ -266,6 +308,7 @@ class Soak {
   Soak& operator=(const Soak&) = delete;
 
   int Run();
+  uint64_t digest() const { return digest_; }
 
  private:
   bool Setup();
@@ -276,7 +319,19 @@ class Soak {
   bool Update(float dt_a, float dt_b);
   bool Check();
   bool CheckSlot(size_t index);
+  bool WatchSlot(size_t index);
+  void SampleSlot(size_t index);
+  bool Excused(const Slot& s, int channel) const;
+  bool Checkpoints();
+  bool CompareEventRates();
+  bool CompareHours();
+  void ReportStuckWatch() const;
   bool Fail(const char* format, ...) __attribute__((format(printf, 2, 3)));
+  bool InjectActive(const char* kind) const {
+    return (inject_now_ || injected_) && opt_.inject == kind;
+  }
+  /// 0 in the first simulated hour, 1 in the last, -1 between them or in a run under 2 h.
+  int Hour(double t) const { return hours_ ? hours_->HourOf(t) : -1; }
 
   /// Makes `call(k)` on both contexts (k = 0, 1). Both must return the same result: ENL_OK
   /// when `expect_ok`, else the same refusal.
@@ -309,11 +364,15 @@ class Soak {
     kGlobalCount
   };
   bool Due(Global g, double p) {
+    bool due = false;
     if (!scheduled_done_[g] && time_ >= scheduled_at_[g]) {
       scheduled_done_[g] = true;
-      return true;
+      due = true;
+    } else {
+      due = script_.Chance(p);
     }
-    return script_.Chance(p);
+    if (due && Hour(time_) >= 0) ++hour_counts_[Hour(time_)].global[g];
+    return due;
   }
 
   std::string SlotName(size_t index) const;
@@ -330,6 +389,7 @@ class Soak {
   enl_context* ctx_[2] = {};
   std::vector<std::string> rig_names_;
   std::vector<enl_rig> rigs_[2];
+  std::vector<RigChannels> rig_channels_;  // resolved at each rig's first character
   enl_profile profiles_[2][2] = {};
   enl_expressions expressions_[2] = {};
   std::vector<Slot> slots_;
@@ -353,6 +413,28 @@ class Soak {
   uint64_t good_reloads_ = 0, bad_reloads_ = 0, desc_changes_ = 0, set_rebuilds_ = 0;
   uint64_t global_allocations_ = 0;
   uint64_t digest_ = 0xCBF29CE484222325ull;  // FNV-1a 64 offset basis
+
+  // The replay's checkpoints.
+  std::vector<Checkpoint>* record_ = nullptr;
+  const std::vector<Checkpoint>* expect_ = nullptr;
+  size_t next_checkpoint_ = 0;
+
+  // The stuck watch: simulated seconds each kind of channel was watched, and excused.
+  double watched_s_[enliven::soak::kWatchedCount] = {};
+  double excused_s_[enliven::soak::kWatchedCount] = {};
+  int stuck_slot_ = -1;  // --inject stuck: the character whose pose is held
+
+  // The first and the last hour (runs of at least 2 h): the pose figures, and what the
+  // script did in each (to show that its rates do not change: else the figures' test
+  // would mean nothing). Per-character events per character-second of the script's clock;
+  // global events per frame.
+  std::unique_ptr<HourStats> hours_;
+  struct HourCounts {
+    double character_seconds = 0, frames = 0;
+    uint64_t events[kEventCount] = {};
+    uint64_t global[kGlobalCount] = {};
+  };
+  HourCounts hour_counts_[2];
 };
 
 bool Soak::Fail(const char* format, ...) {
@@ -402,12 +484,18 @@ bool Soak::Setup() {
       return false;
   }
   uint32_t most_morphs = 0, most_bones = 0;
+  std::vector<uint32_t> morph_counts;
   for (const enl_rig& rig : rigs_[0]) {
     uint32_t morphs = 0, bones = 0;
     enl_rig_get_counts(ctx_[0], rig, &morphs, &bones);
     most_morphs = std::max(most_morphs, morphs);
     most_bones = std::max(most_bones, bones);
+    morph_counts.push_back(morphs);
   }
+  rig_channels_.resize(rigs_[0].size());
+  // The replay only compares digests: the figures are the first run's.
+  if (opt_.seconds >= 7200.0 && expect_ == nullptr)
+    hours_ = std::make_unique<HourStats>(opt_.seconds, morph_counts, rig_names_);
   for (int k = 0; k < 2; ++k) {
     weights_[k].resize(std::max(most_morphs, 1u));
     poses_[k].resize(std::max(most_bones, 1u));
@@ -445,6 +533,8 @@ bool Soak::CreateSlot(Slot* s, uint32_t rig, uint64_t seed_a, uint64_t seed_b) {
   s->seed[0] = seed_a;
   s->seed[1] = seed_b;
   const float blink_rate = script_.Chance(0.5) ? 0.0f : script_.Uniform(0.0f, 40.0f);
+  s->blink_rate = blink_rate == 0.0f ? 15.0f : blink_rate;  // the desc's 0 means 15
+  s->last_sample = time_;
   if (!Both("enl_character_create", [&](int k) {
         enl_character_desc desc{};
         desc.rig = rigs_[k][rig];
@@ -463,6 +553,17 @@ bool Soak::CreateSlot(Slot* s, uint32_t rig, uint64_t seed_a, uint64_t seed_b) {
                 rig_names_[rig].c_str(), morphs[0], morphs[1], bones[0], bones[1]);
   s->morphs = morphs[0];
   s->bones = bones[0];
+  if (opt_.inject == "stuck") {  // filled where nothing may allocate
+    s->held_weights.reserve(s->morphs);
+    s->held_poses.reserve(s->bones);
+  }
+  if (!rig_channels_[rig].resolved) {
+    std::string error;
+    if (!enliven::soak::ResolveRigChannels(ctx_[0], rigs_[0][rig], s->c[0], &rig_channels_[rig],
+                                           &error))
+      return Fail("rig %s: %s", rig_names_[rig].c_str(), error.c_str());
+    if (hours_) hours_->SetMorphNames(rig, rig_channels_[rig].morph_names);
+  }
   // Input bones: the forearm (which the biceps expression reads, when the rig has one by
   // that name) and two bones chosen at random.
   for (uint32_t b = 0; b < s->bones; ++b) {
@@ -581,12 +682,22 @@ bool Soak::CharacterEvent(Slot& s) {
   int e = 0;
   while (e < kEventCount - 1 && pick >= kEvents[e].weight) pick -= kEvents[e++].weight;
   ++events_[e];
+  if (Hour(time_) >= 0) ++hour_counts_[Hour(time_)].events[e];
+  if (InjectActive("drift")) {
+    // Fault injection (a test of the hours' figures): from then on the AI exhausts and hurts
+    // every character, at each of its events (which stay as they were, and their rates),
+    // and a state event of fatigue or pain sets it to 1.
+    for (const int32_t state : {ENL_STATE_FATIGUE, ENL_STATE_PAIN})
+      if (!Both("enl_character_set_state (drift)",
+                [&](int k) { return enl_character_set_state(ctx_[k], s.c[k], state, 1.0f); }))
+        return false;
+  }
   switch (static_cast<Event>(e)) {
     case kState: {
       const int32_t state = static_cast<int32_t>(script_.Below(5));
       const float lo = state <= ENL_STATE_PAIN ? 0.0f : -1.0f;
-      const float v =
-          script_.Chance(0.3) ? (script_.Chance(0.5) ? lo : 1.0f) : script_.Uniform(lo, 1.0f);
+      float v = script_.Chance(0.3) ? (script_.Chance(0.5) ? lo : 1.0f) : script_.Uniform(lo, 1.0f);
+      if (InjectActive("drift") && state <= ENL_STATE_PAIN) v = 1.0f;  // see above
       return Both("enl_character_set_state",
                   [&](int k) { return enl_character_set_state(ctx_[k], s.c[k], state, v); });
     }
@@ -638,6 +749,7 @@ bool Soak::CharacterEvent(Slot& s) {
     }
     case kBlinkRate: {
       const float rate = script_.Chance(0.1) ? 0.0f : script_.Uniform(0, 60);
+      s.blink_rate = rate;
       return Both("enl_character_set_blink_rate",
                   [&](int k) { return enl_character_set_blink_rate(ctx_[k], s.c[k], rate); });
     }
@@ -704,20 +816,24 @@ bool Soak::CharacterEvent(Slot& s) {
       const OverrideOutput& o =
           kOverrides[script_.Below(static_cast<uint32_t>(std::size(kOverrides)))];
       const float v = script_.Uniform(o.lo, o.hi);
+      if (std::strcmp(o.name, "blink_rate_scale") == 0) s.blink_scale = v;
       return Both("enl_character_set_profile_override", [&](int k) {
         return enl_character_set_profile_override(ctx_[k], s.c[k], o.name, v);
       });
     }
     case kClearOverrides:
+      s.blink_scale = -1.0f;
       return Both("enl_character_clear_profile_overrides",
                   [&](int k) { return enl_character_clear_profile_overrides(ctx_[k], s.c[k]); });
     case kBreathing: {
       const float rate = script_.Uniform(4, 40), depth = script_.Uniform(0, 3);
+      s.breathing_depth = depth;
       return Both("enl_character_set_breathing",
                   [&](int k) { return enl_character_set_breathing(ctx_[k], s.c[k], rate, depth); });
     }
     case kIdleNoise: {
       const float amplitude = script_.Uniform(0, 5), frequency = script_.Uniform(0.1f, 5);
+      s.idle_amplitude = amplitude;
       return Both("enl_character_set_idle_noise", [&](int k) {
         return enl_character_set_idle_noise(ctx_[k], s.c[k], amplitude, frequency);
       });
@@ -788,9 +904,13 @@ bool Soak::Frame(float dt) {
     const uint64_t seed = script_.Next() | 1;
     if (!CreateSlot(&s, s.rig, seed, seed + 2)) return false;
   }
-  const double p_event = kEventsPerSecond * (dt > 0 ? static_cast<double>(dt) : 1.0 / opt_.fps);
+  const double step = dt > 0 ? static_cast<double>(dt) : 1.0 / opt_.fps;
+  const double p_event = kEventsPerSecond * step;
+  HourCounts* counts = Hour(time_) >= 0 ? &hour_counts_[Hour(time_)] : nullptr;
+  if (counts) counts->frames += 1;
   for (Slot& s : slots_) {
     if (!s.alive) continue;
+    if (counts) counts->character_seconds += step;
     if (script_.Chance(p_event) && !CharacterEvent(s)) return false;
     if (s.alive && s.moving_target) {
       const float a =
@@ -834,13 +954,26 @@ bool Soak::Update(float dt_a, float dt_b) {
 }
 
 bool Soak::CheckSlot(size_t index) {
-  const Slot& s = slots_[index];
+  Slot& s = slots_[index];
   for (int k = 0; k < 2; ++k) {
     if (enl_character_get_morph_weights(ctx_[k], s.c[k], weights_[k].data(),
                                         static_cast<uint32_t>(weights_[k].size())) != ENL_OK ||
         enl_character_get_bone_poses(ctx_[k], s.c[k], ENL_BONE_SPACE_LOCAL, poses_[k].data(),
                                      static_cast<uint32_t>(poses_[k].size())) != ENL_OK)
       return Fail("%s: reading the pose: %s", SlotName(index).c_str(), enl_last_error());
+  }
+  if (InjectActive("stuck") && static_cast<int>(index) == stuck_slot_) {
+    // Fault injection (a test of the stuck watch): from then on the checker is shown this
+    // character's pose as it was at the injection (or at its first frame once made again).
+    if (!s.held) {
+      s.held_weights.assign(weights_[0].begin(), weights_[0].begin() + s.morphs);
+      s.held_poses.assign(poses_[0].begin(), poses_[0].begin() + s.bones);
+      s.held = true;
+    }
+    for (int k = 0; k < 2; ++k) {
+      std::copy(s.held_weights.begin(), s.held_weights.end(), weights_[k].begin());
+      std::copy(s.held_poses.begin(), s.held_poses.end(), poses_[k].begin());
+    }
   }
   if (inject_now_ && index == 0 && opt_.inject == "bad-value") {
     // Fault injection: a test of the checker, since the library refuses to make a NaN.
@@ -915,7 +1048,146 @@ bool Soak::CheckSlot(size_t index) {
   mix(poses_[0].data(), s.bones * sizeof(enl_bone_pose));
   ++checked_characters_;
   checked_values_ += s.morphs + 10ull * s.bones;
+  if (!WatchSlot(index)) return false;
+  SampleSlot(index);
   return true;
+}
+
+bool Soak::Excused(const Slot& s, int channel) const {
+  using namespace enliven::soak;
+  switch (channel) {
+    case kBlinkLeft:
+    case kBlinkRight: {
+      // Spontaneous blinks at the lowest rate the script's settings allow: its base rate
+      // times the profile's blink_rate_scale, whose base is 1 (or the override) and which
+      // fear lowers by at most 0.25 (the built-in profile; the small one has no terms).
+      // Excused when a window expects fewer than 20 (the chance of none is then below
+      // e^-20 even for Poisson blinks; Enliven's intervals are more regular).
+      const float scale = std::max(0.0f, (s.blink_scale >= 0.0f ? s.blink_scale : 1.0f) - 0.25f);
+      return s.blink_rate * scale * opt_.stuck_window / 60.0 < 20.0;
+    }
+    case kBreath:
+      // Depth multiplies the whole breathing motion; the profile's terms take at most half.
+      return s.breathing_depth < 0.01f;
+    case kHead:
+      // With a still target (or none and the wander at rest) only the idle noise moves the
+      // head: at 0.02 of its default it is ~0.01 degree, 0.3 of that while tracking.
+      return s.idle_amplitude < 0.02f;
+    default:
+      return false;
+  }
+}
+
+bool Soak::WatchSlot(size_t index) {
+  using namespace enliven::soak;
+  Slot& s = slots_[index];
+  const RigChannels& rig = rig_channels_[s.rig];
+  StuckWatch& w = s.watch;
+  const double elapsed = time_ - s.last_sample;
+  for (int ch = 0; ch < kWatchedCount; ++ch) {
+    float v[4];
+    const int n = ReadChannel(rig, ch, weights_[0].data(), poses_[0].data(), v);
+    if (n == 0) continue;
+    watched_s_[ch] += elapsed;
+    const float epsilon = ch == kBlinkLeft || ch == kBlinkRight ? kWeightEpsilon : kBoneEpsilon;
+    bool moved = !w.started;
+    for (int k = 0; k < n && !moved; ++k) moved = std::fabs(v[k] - w.ref[ch][k]) > epsilon;
+    if (Excused(s, ch)) {
+      excused_s_[ch] += elapsed;
+      moved = true;  // the window starts again when the excuse ends
+    }
+    if (moved) {
+      std::copy(v, v + n, w.ref[ch]);
+      w.since[ch] = time_;
+      continue;
+    }
+    if (time_ - w.since[ch] <= opt_.stuck_window) continue;
+    const char* name = nullptr;
+    std::string what;
+    if (ch == kBlinkLeft || ch == kBlinkRight) {
+      const int32_t m = rig.blink[ch - kBlinkLeft];
+      what = std::string("morph ").append(std::to_string(m)).append(" '");
+      what.append(rig.morph_names[static_cast<size_t>(m)]).append("'");
+    } else {
+      const int32_t b = ch == kHead ? rig.head : rig.breath;
+      enl_character_get_bone_name(ctx_[0], s.c[0], static_cast<uint32_t>(b), &name);
+      what = std::string("bone ").append(std::to_string(b)).append(" '").append(name ? name : "");
+      what.append(n == 3 ? "' scale" : "' rotation");
+    }
+    std::string value;
+    for (int k = 0; k < n; ++k) value.append(k ? ", " : "").append(std::to_string(v[k]));
+    return Fail(
+        "%s: %s (%s) stuck: it has moved by no more than %g since t = %.4f s, %.1f s "
+        "(window %g s), at (%s)",
+        SlotName(index).c_str(), WatchedChannelName(ch), what.c_str(), epsilon, w.since[ch],
+        time_ - w.since[ch], opt_.stuck_window, value.c_str());
+  }
+  w.started = true;
+  return true;
+}
+
+void Soak::SampleSlot(size_t index) {
+  Slot& s = slots_[index];
+  const RigChannels& rig = rig_channels_[s.rig];
+  const double elapsed = time_ - s.last_sample;
+  s.last_sample = time_;
+  if (!hours_) return;
+  const float* w = weights_[0].data();
+  const enl_bone_pose* p = poses_[0].data();
+  int blinks = 0, breaths = 0;
+  const bool lids = rig.blink[0] >= 0 || rig.blink[1] >= 0;
+  if (lids) {
+    float closure = 1.0f;
+    for (int32_t m : rig.blink)
+      if (m >= 0) closure = std::min(closure, w[m]);
+    if (s.lids_open && closure >= 0.5f) {
+      s.lids_open = false;
+      blinks = 1;
+    } else if (!s.lids_open && closure < 0.45f) {
+      s.lids_open = true;
+    }
+  }
+  const bool swell = rig.breath >= 0 && rig.breath_is_breastbone;
+  if (swell) {
+    float x = -3.0f;
+    for (int k = 0; k < 3; ++k) x += p[rig.breath].scale[k] / rig.breastbone_rest_scale[k];
+    if (s.inhaling) {
+      s.swell_peak = std::max(s.swell_peak, x);
+      if (x < 0.3f * s.swell_peak) {
+        breaths = 1;
+        s.inhaling = false;
+        s.last_swell_peak = s.swell_peak;
+        s.swell_trough = x;
+      }
+    } else {
+      s.swell_trough = std::min(s.swell_trough, x);
+      if (x > s.swell_trough + std::max(0.1f * s.last_swell_peak, 1e-6f)) {
+        s.inhaling = true;
+        s.swell_peak = x;
+      }
+    }
+  }
+  if (Hour(time_) < 0) return;
+  const double yaw =
+      rig.head >= 0 ? enliven::soak::HeadYawDeg(rig, p) : std::numeric_limits<double>::quiet_NaN();
+  hours_->Add({s.rig, time_, elapsed, lids, swell, blinks, breaths, yaw, w, s.morphs});
+}
+
+bool Soak::Checkpoints() {
+  if (checked_frames_ % kCheckpointEvery != 0) return true;
+  if (record_) record_->push_back({frame_, time_, digest_});
+  if (!expect_) return true;
+  if (next_checkpoint_ >= expect_->size())
+    return Fail("the replay runs longer than the first run (%zu checkpoints)", expect_->size());
+  const Checkpoint& c = (*expect_)[next_checkpoint_++];
+  if (c.frame == frame_ && c.digest == digest_) return true;
+  const Checkpoint agreed =
+      next_checkpoint_ >= 2 ? (*expect_)[next_checkpoint_ - 2] : Checkpoint{0, 0.0, 0};
+  return Fail("the replay differs from the first run: digest %016" PRIx64 " at frame %" PRId64
+              ", the first run's %016" PRIx64 " at frame %" PRId64
+              " (t = %.4f s); they agreed "
+              "at frame %" PRId64 " (t = %.4f s)",
+              digest_, frame_, c.digest, c.frame, c.time, agreed.frame, agreed.time);
 }
 
 bool Soak::Check() {
@@ -932,22 +1204,153 @@ bool Soak::Check() {
   return ok;
 }
 
+bool Soak::CompareEventRates() {
+  // Each kind's count in each hour is binomial over frames (a Poisson count to a very good
+  // approximation): the rates' difference over its standard error is a z. Kinds with fewer
+  // than 10 in an hour (the pause: ~6 an hour) are not tested. One bound for the family:
+  // Bonferroni at alpha 0.001 overall.
+  struct Rate {
+    std::string name;
+    double n[2], exposure[2];
+    const char* unit;
+  };
+  std::vector<Rate> rates;
+  for (int e = 0; e < kEventCount; ++e)
+    rates.push_back({kEvents[e].name,
+                     {static_cast<double>(hour_counts_[0].events[e]),
+                      static_cast<double>(hour_counts_[1].events[e])},
+                     {hour_counts_[0].character_seconds, hour_counts_[1].character_seconds},
+                     "per character-second"});
+  static const char* const kGlobalNames[kGlobalCount] = {"hitch",
+                                                         "pause",
+                                                         "dt=0 frame",
+                                                         "good reload",
+                                                         "bad reload",
+                                                         "profile remade",
+                                                         "expression set rebuilt",
+                                                         "desc change"};
+  for (int g = 0; g < kGlobalCount; ++g)
+    rates.push_back({kGlobalNames[g],
+                     {static_cast<double>(hour_counts_[0].global[g]),
+                      static_cast<double>(hour_counts_[1].global[g])},
+                     {hour_counts_[0].frames, hour_counts_[1].frames},
+                     "per frame"});
+  int tested = 0;
+  for (const Rate& r : rates) tested += r.n[0] >= 10 && r.n[1] >= 10 ? 1 : 0;
+  const double bound = enliven::soak::NormalUpperQuantile(1e-3 / (2.0 * std::max(tested, 1)));
+  double largest = 0;
+  const Rate* worst = nullptr;
+  std::string failures;
+  for (const Rate& r : rates) {
+    if (r.n[0] < 10 || r.n[1] < 10) continue;
+    const double a = r.n[0] / r.exposure[0], b = r.n[1] / r.exposure[1];
+    const double z = (b - a) / std::sqrt(r.n[0] / (r.exposure[0] * r.exposure[0]) +
+                                         r.n[1] / (r.exposure[1] * r.exposure[1]));
+    char text[256];
+    std::snprintf(text, sizeof text, "%s %.4g vs %.4g %s (%g and %g, z = %.2f)", r.name.c_str(), a,
+                  b, r.unit, r.n[0], r.n[1], z);
+    if (std::fabs(z) > bound) failures.append(failures.empty() ? "" : "; ").append(text);
+    if (std::fabs(z) >= largest) {
+      largest = std::fabs(z);
+      worst = &r;
+    }
+  }
+  if (!failures.empty())
+    return Fail(
+        "the script's event rates differ between the first and the last hour (the "
+        "hours' figures would mean nothing): %s; bound |z| %.2f",
+        failures.c_str(), bound);
+  std::printf(
+      "soak: the script's event rates agree in the first and the last hour: %d kinds "
+      "tested, largest |z| %.2f (%s), bound %.2f\n",
+      tested, largest, worst ? worst->name.c_str() : "-", bound);
+  return true;
+}
+
+bool Soak::CompareHours() {
+  constexpr double kAlpha = 1e-3;
+  const std::vector<enliven::soak::HourComparison> all = hours_->Compare(kAlpha);
+  int tested = 0, few = 0, weights = 0;
+  std::string failures;
+  const enliven::soak::HourComparison* worst_weight = nullptr;
+  const auto line = [](const enliven::soak::HourComparison& c) {
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "%s %.5g +- %.2g (%d clusters) vs %.5g +- %.2g (%d), t = %.2f, bound %.2f",
+                  c.name.c_str(), c.mean[0], c.se[0], c.clusters[0], c.mean[1], c.se[1],
+                  c.clusters[1], c.t, c.bound);
+    return std::string(text);
+  };
+  int compared = 0;
+  for (size_t f = 0; f < all.size(); ++f) {
+    const enliven::soak::HourComparison& c = all[f];
+    const bool weight = f >= HourStats::kFirstWeight;
+    weights += weight ? 1 : 0;
+    if (!c.tested) {
+      few += weight && std::min(c.clusters[0], c.clusters[1]) < HourStats::kMinClusters ? 1 : 0;
+      continue;
+    }
+    ++tested;
+    if (c.differs) failures.append(failures.empty() ? "" : "; ").append(line(c));
+    if (weight) {
+      ++compared;
+      if (!worst_weight || std::fabs(c.t) > std::fabs(worst_weight->t)) worst_weight = &c;
+    }
+  }
+  if (!failures.empty())
+    return Fail("the pose's figures differ between the first and the last hour: %s",
+                failures.c_str());
+  std::printf(
+      "soak: first vs last hour (mean +- standard error over 5-minute blocks of the "
+      "whole crowd; Welch's t, Bonferroni over %d figures at alpha %g):\n",
+      tested, kAlpha);
+  for (int f = 0; f < HourStats::kFirstWeight; ++f)
+    std::printf("soak:   %s\n",
+                all[static_cast<size_t>(f)].tested
+                    ? line(all[static_cast<size_t>(f)]).c_str()
+                    : (all[static_cast<size_t>(f)].name + ": too few clusters").c_str());
+  std::printf(
+      "soak:   morph weights: %d compared, %d with too few clusters, %d never driven "
+      "(0 throughout)%s%s\n",
+      compared, few, weights - compared - few, worst_weight ? "; largest |t|: " : "",
+      worst_weight ? line(*worst_weight).c_str() : "");
+  return true;
+}
+
+void Soak::ReportStuckWatch() const {
+  using namespace enliven::soak;
+  std::string text;
+  for (int ch = 0; ch < kWatchedCount; ++ch) {
+    char part[160];
+    std::snprintf(part, sizeof part, "%s%s %.1f h (%.1f%% excused)", ch ? ", " : "",
+                  WatchedChannelName(ch), watched_s_[ch] / 3600.0,
+                  watched_s_[ch] > 0 ? 100.0 * excused_s_[ch] / watched_s_[ch] : 0.0);
+    text.append(part);
+  }
+  std::printf("soak: no channel stuck for %g s: watched %s\n", opt_.stuck_window, text.c_str());
+}
+
 int Soak::Run() {
   if (!Setup()) return 1;
+  const bool replay = expect_ != nullptr;
   std::string rigs;
   for (size_t i = 0; i < rig_names_.size(); ++i) {
     if (i) rigs.append(", ");
     rigs.append(rig_names_[i]);
   }
-  std::printf(
-      "soak: %u characters on %zu rig%s (%s), %.0f s simulated at %d fps, seed %" PRIu64
-      "; context A: enl_context_update on 1 thread; context B: enl_context_update_range on "
-      "%d threads; checked every %s\n",
-      opt_.characters, rig_names_.size(), rig_names_.size() == 1 ? "" : "s", rigs.c_str(),
-      opt_.seconds, opt_.fps, opt_.seed, opt_.threads,
-      opt_.check_every == 1 ? "frame" : (std::to_string(opt_.check_every) + "th frame").c_str());
+  if (!replay)
+    std::printf(
+        "soak: %u characters on %zu rig%s (%s), %.0f s simulated at %d fps, seed %" PRIu64
+        "; context A: enl_context_update on 1 thread; context B: enl_context_update_range on "
+        "%d threads; checked every %s\n",
+        opt_.characters, rig_names_.size(), rig_names_.size() == 1 ? "" : "s", rigs.c_str(),
+        opt_.seconds, opt_.fps, opt_.seed, opt_.threads,
+        opt_.check_every == 1 ? "frame" : (std::to_string(opt_.check_every) + "th frame").c_str());
   std::fflush(stdout);
-  const double inject_at = opt_.inject_at >= 0 ? opt_.inject_at : 0.5 * opt_.seconds;
+  // The drift is of the last hour; the other injections come half way by default.
+  const double inject_at = opt_.inject_at >= 0      ? opt_.inject_at
+                           : opt_.inject == "drift" ? std::max(0.0, opt_.seconds - 3600.0)
+                                                    : 0.5 * opt_.seconds;
   const auto start = std::chrono::steady_clock::now();
   const auto wall = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -957,12 +1360,28 @@ int Soak::Run() {
     inject_now_ = !opt_.inject.empty() && !injected_ && time_ >= inject_at;
     float dt = 0;
     if (!GlobalEvents(&dt) || !Frame(dt)) return 1;
+    if (inject_now_ && opt_.inject == "replay") {
+      // Fault injection (a test of the replay): this run's frame is one float step longer
+      // on both contexts, so they still agree with each other. A dt = 0 frame waits.
+      if (dt > 0.0f)
+        dt = std::nextafter(dt, ENL_MAX_DT);
+      else
+        inject_now_ = false;
+    }
+    if (inject_now_ && opt_.inject == "stuck") {
+      // The first character whose rig shows a watched channel.
+      for (size_t i = 0; i < slots_.size() && stuck_slot_ < 0; ++i)
+        if (slots_[i].alive && rig_channels_[slots_[i].rig].WatchesAnything())
+          stuck_slot_ = static_cast<int>(i);
+    }
     // Fault injection: context B skips this frame's dt.
     const float dt_b = inject_now_ && opt_.inject == "dt" ? 0.0f : dt;
     if (!Update(dt, dt_b)) return 1;
     time_ += dt;
     const bool last = time_ >= opt_.seconds;
-    if ((frame_ % opt_.check_every == 0 || last || inject_now_) && !Check()) return 1;
+    if (frame_ % opt_.check_every == 0 || last || inject_now_) {
+      if (!Check() || !Checkpoints()) return 1;
+    }
     if (global_allocations_ + workers_.allocations() + hook_[0].count + hook_[1].count != 0) {
       Fail("heap allocations during updates or pose reads: %" PRIu64 " (global heap), %" PRIu64
            " and %" PRIu64 " (the contexts' allocator hooks)",
@@ -972,12 +1391,17 @@ int Soak::Run() {
     }
     injected_ = injected_ || inject_now_;
     ++frame_;
-    if (!opt_.quiet && time_ >= next_progress && !last) {
+    if (!opt_.quiet && !replay && time_ >= next_progress && !last) {
       std::printf("soak: %5.1f%%  t = %.0f s, %" PRId64 " frames, wall %.1f s\n",
                   100.0 * time_ / opt_.seconds, time_, frame_, wall());
       std::fflush(stdout);
       next_progress += opt_.seconds / 10.0;
     }
+  }
+  if (replay) {
+    std::printf("soak: replay: ran %.1f s simulated in %" PRId64 " frames, wall %.1f s\n", time_,
+                frame_, wall());
+    return 0;
   }
   std::string events;
   uint64_t total = 0;
@@ -995,6 +1419,12 @@ int Soak::Run() {
               " bad profile reloads, %" PRIu64 " expression set rebuilds, %" PRIu64
               " context desc changes\n",
               total, events.c_str(), good_reloads_, bad_reloads_, set_rebuilds_, desc_changes_);
+  ReportStuckWatch();
+  if (hours_) {
+    if (!CompareEventRates() || !CompareHours()) return 1;
+  } else {
+    std::printf("soak: first vs last hour: skipped (the run is shorter than 2 h)\n");
+  }
   std::printf("soak: ok: %" PRId64 " frames checked, %" PRIu64 " character poses (%" PRIu64
               " values) bit-identical on 1 and %d threads, every weight in [0, 1], every rotation "
               "unit, every translation and scale finite; 0 heap allocations in updates and reads; "
@@ -1023,14 +1453,47 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--assets", opt.assets,
                  "Also the five real rigs of this folder (shared/assets; \"\": none)");
+  app.add_option("--stuck-window", opt.stuck_window,
+                 "Seconds within which every blink, breathing bone and head must move")
+      ->check(CLI::Range(1.0, 1e7));
+  app.add_flag("--replay", opt.replay,
+               "Run the whole script again in fresh contexts; the digests must be equal");
   app.add_option("--inject", opt.inject,
                  "A test of the soak itself: make the contexts differ (dt: B skips one dt; "
-                 "seed: one character seeded differently in B) or a bad value (bad-value)")
-      ->check(CLI::IsMember({"", "dt", "seed", "bad-value"}));
+                 "seed: one character seeded differently in B), a bad value (bad-value), a "
+                 "character's pose held in the checker's view (stuck), a tired last hour "
+                 "(drift), or a replay whose frame is one float step longer (replay; implies "
+                 "--replay)")
+      ->check(CLI::IsMember({"", "dt", "seed", "bad-value", "stuck", "drift", "replay"}));
   app.add_option("--inject-at", opt.inject_at,
-                 "Simulated second of the injection (default: half way)");
+                 "Simulated second of the injection (default: half way; drift: the last hour)");
   app.add_flag("--quiet", opt.quiet, "No progress lines");
   CLI11_PARSE(app, argc, argv);
-  Soak soak(opt);
-  return soak.Run();
+  // The replay's injection is the second run's alone.
+  Options first = opt, second = opt;
+  first.inject = opt.inject == "replay" ? "" : opt.inject;
+  second.inject = opt.inject == "replay" ? "replay" : "";
+  std::vector<Checkpoint> checkpoints;
+  const bool replay = opt.replay || opt.inject == "replay";
+  uint64_t digest = 0;
+  {
+    Soak soak(first, replay ? &checkpoints : nullptr, nullptr);
+    if (const int result = soak.Run(); result != 0) return result;
+    digest = soak.digest();
+  }
+  if (!replay) return 0;
+  std::printf("soak: replay: the same script again in two fresh contexts\n");
+  std::fflush(stdout);
+  Soak again(second, nullptr, &checkpoints);
+  if (const int result = again.Run(); result != 0) return result;
+  if (again.digest() != digest) {
+    std::printf("soak: FAIL: the replay's digest %016" PRIx64
+                " differs from the first run's %016" PRIx64 "\n",
+                again.digest(), digest);
+    return 1;
+  }
+  std::printf("soak: ok: the replay is bit-identical to the first run: digest %016" PRIx64
+              " both times\n",
+              digest);
+  return 0;
 }
