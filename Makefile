@@ -7,8 +7,9 @@
 #               FUZZ_SECONDS (default 60) on its corpus
 #   make sanitize  every test under ASan+UBSan (build-asan/), the threaded ones under TSan
 #                  (build-tsan/); scripts/sanitize.sh, docs/testing.md
-#   make soak   the long soak: 200 characters x 1000 s, then 2 characters x 24 h simulated,
-#               1 thread vs 2 compared bit for bit (docs/testing.md, "Soak")
+#   make soak   the long soak: 200 characters x 1000 s, then 8 characters x 24 h simulated,
+#               1 thread vs 2 compared bit for bit, no channel stuck, the day's first and
+#               last hour alike, each run replayed bit for bit (docs/testing.md, "Soak")
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 # Third-party test models beside the project (shared/assets); tests skip without them.
@@ -43,8 +44,8 @@ build-test:
 # at 60 fps; measured times are in docs/testing.md.
 SOAK_ASSETS = $(if $(ASSETS_DIR),--assets "$(ASSETS_DIR)")
 soak: build-soak
-	$(BUILD_DIR)/tests/enliven_soak --characters 200 --seconds 1000 --fps 60 $(SOAK_ASSETS)
-	$(BUILD_DIR)/tests/enliven_soak --characters 2 --seconds 86400 --fps 60 $(SOAK_ASSETS)
+	$(BUILD_DIR)/tests/enliven_soak --characters 200 --seconds 1000 --fps 60 --replay $(SOAK_ASSETS)
+	$(BUILD_DIR)/tests/enliven_soak --characters 8 --seconds 86400 --fps 60 --replay $(SOAK_ASSETS)
 
 build-soak:
 	BUILD_DIR=$(BUILD_DIR) scripts/install-deps.sh test
