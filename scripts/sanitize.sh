@@ -82,9 +82,12 @@ tsan_build() {
 # and the tests' operator new (tests/support/allocation_counter.h) throws std::bad_alloc as
 # an unsanitized build does. Every other test keeps the default.
 oom_test='GltfIoBadInput\.OutOfMemoryIsItsOwnKind'
+# The soak's hour statistics (2.5 simulated hours, twice) take 2 minutes each in Release and
+# test statistics, not memory: under ASan the short soak runs the same program and code paths.
+long_soaks='^soak[.](hours|fails_on_injected_drift)$'
 asan_run() {
   local rc=0
-  ctest --test-dir "$asan_dir" --output-on-failure -j "$jobs" --timeout 900 -E "$oom_test" || rc=1
+  ctest --test-dir "$asan_dir" --output-on-failure -j "$jobs" --timeout 900 -E "$oom_test|$long_soaks" || rc=1
   ASAN_OPTIONS="$ASAN_OPTIONS:allocator_may_return_null=1" \
     ctest --test-dir "$asan_dir" --output-on-failure --timeout 900 -R "$oom_test" \
     --no-tests=error || rc=1
