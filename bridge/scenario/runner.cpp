@@ -37,9 +37,10 @@ void PlacementMatrix(const std::array<float, 3>& position, float yaw_deg, float 
 // starts at or after their time.
 class Clock {
  public:
-  explicit Clock(const Scenario& s) : s_(s), rng_(s.dt_seed ? s.dt_seed : 1) {}
+  explicit Clock(const Scenario& s)
+      : s_(s), rng_(s.dt_seed ? s.dt_seed : 1), used_(s.hitches.size(), false) {}
   float Next(double now) {
-    for (size_t h = next_hitch_; h < s_.hitches.size(); ++h) {
+    for (size_t h = 0; h < s_.hitches.size(); ++h) {
       if (!used_[h] && now + kTimeTolerance >= s_.hitches[h].at) {
         used_[h] = true;
         return s_.hitches[h].dt;
@@ -56,13 +57,11 @@ class Clock {
     }
     return static_cast<float>(1.0 / s_.fps);
   }
-  void Init() { used_.assign(s_.hitches.size(), false); }
 
  private:
   const Scenario& s_;
   uint64_t rng_;
   size_t cycle_ = 0;
-  size_t next_hitch_ = 0;
   std::vector<bool> used_;
 };
 
@@ -90,12 +89,11 @@ class Runner {
     error_ = error;
     if (!Setup()) return false;
     Clock clock(s_);
-    clock.Init();
     double now = 0;
     size_t next_event = 0;
     // dt 0 evaluates the pose without advancing time: frame 0 then has where the eyes are.
     if (enl_context_update(context_, 0.0f) != ENL_OK) return Fail(LastError("enl_context_update"));
-    Capture(0.0f);
+    if (!Capture(0.0f)) return false;
     const double end = s_.duration - kTimeTolerance;
     int reported = -1;
     while (now < end) {
@@ -106,7 +104,7 @@ class Runner {
       if (enl_context_update(context_, dt) != ENL_OK) return Fail(LastError("enl_context_update"));
       now += dt;
       ++out_->frames;
-      Capture(dt);
+      if (!Capture(dt)) return false;
       if (o_.progress) {
         const int percent = static_cast<int>(100.0 * std::min(now / s_.duration, 1.0));
         if (percent != reported) o_.progress(percent / 100.0), reported = percent;
@@ -237,9 +235,7 @@ class Runner {
       case K::kState:
         for (const auto& [state, value] : e.values) {
           if (!call(enl_character_set_state(context_, c, state, value), "state")) return false;
-          float* fields[] = {&live.inputs.fatigue, &live.inputs.pain, &live.inputs.pleasure,
-                             &live.inputs.arousal, &live.inputs.dominance};
-          *fields[state] = value;
+          live.inputs.SetState(state, value);
         }
         return true;
       case K::kEmotion:
@@ -436,27 +432,20 @@ class Runner {
     std::copy(path.back().p.begin(), path.back().p.end(), out);
   }
 
-  void Capture(float dt) {
+  bool Capture(float dt) {
     for (size_t i = 0; i < live_.size(); ++i) {
       const Live& live = live_[i];
       CharacterTrace& trace = out_->trace.characters[i];
       Frame f;
+      std::string error;
+      if (!CaptureFrame(context_, live.handle, trace.rig, &f, &error)) return Fail(trace.id + ": " + error);
       f.dt = dt;
-      enl_character_get_time(context_, live.handle, &f.time);
-      f.weights.resize(trace.rig.morph_names.size());
-      if (!f.weights.empty())
-        enl_character_get_morph_weights(context_, live.handle, f.weights.data(),
-                                        static_cast<uint32_t>(f.weights.size()));
-      f.bones.resize(trace.rig.driven.size());
-      if (!f.bones.empty())
-        enl_character_get_bone_poses(context_, live.handle, ENL_BONE_SPACE_LOCAL, f.bones.data(),
-                                     static_cast<uint32_t>(f.bones.size()));
-      enl_character_get_gaze(context_, live.handle, &f.gaze);
       PlacementMatrix(live.position, live.yaw_deg, live.scale, f.world);
       f.inputs = live.inputs;
       trace.frames.push_back(std::move(f));
     }
     if (o_.on_frame) o_.on_frame(context_, handles_);
+    return true;
   }
 
   const Scenario& s_;

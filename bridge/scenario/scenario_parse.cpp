@@ -108,6 +108,10 @@ class Parser {
       // e.byte counts the characters read, the offending one included.
       const size_t at = e.byte > 0 ? e.byte - 1 : 0;
       return FailAt(at, JsonIndex::PathAt(text_, at), "JSON syntax error: " + std::string(e.what()));
+    } catch (const Json::out_of_range& e) {
+      // A number past a double's range (error 406): point at the number it quotes.
+      const size_t at = mood::json_source::QuotedOffset(text_, e.what());
+      return FailAt(at, JsonIndex::PathAt(text_, at), std::string("JSON number out of range: ") + e.what());
     } catch (const Json::exception& e) {
       return FailAt(0, "", "JSON error: " + std::string(e.what()));
     }
@@ -177,12 +181,7 @@ class Parser {
  private:
   // ---- Errors ----------------------------------------------------------------------
   bool Fail(const std::string& pointer, const std::string& message) {
-    size_t offset = 0;
-    if (index_) {
-      if (const JsonIndex::Entry* e = index_->Find(pointer))
-        offset = e->key != JsonIndex::kNone ? e->key : e->value;
-    }
-    return FailAt(offset, pointer, message);
+    return FailAt(index_ ? index_->OffsetOf(pointer) : 0, pointer, message);
   }
   bool FailAt(size_t offset, const std::string& pointer, const std::string& message) {
     if (error_) {

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: MIT
 #include "trace.h"
 
+#include <iterator>
+
 namespace enliven::scenario {
 
 int32_t RigInfo::FindRole(const std::string& role) const {
@@ -20,6 +22,34 @@ int32_t RigInfo::FindFace(const std::string& channel) const {
   for (const FaceChannel& f : face)
     if (f.channel == channel) return f.morph;
   return -1;
+}
+
+void FrameInputs::SetState(int32_t state, float value) {
+  float* fields[] = {&fatigue, &pain, &pleasure, &arousal, &dominance};
+  if (state >= 0 && state < static_cast<int32_t>(std::size(fields))) *fields[state] = value;
+}
+
+bool CaptureFrame(const enl_context* context, enl_character character, const RigInfo& rig,
+                  Frame* out, std::string* error) {
+  out->weights.resize(rig.morph_names.size());
+  out->bones.resize(rig.driven.size());
+  const auto count = [](const auto& v) { return static_cast<uint32_t>(v.size()); };
+  const char* failed = nullptr;
+  if (enl_character_get_time(context, character, &out->time) != ENL_OK) failed = "enl_character_get_time";
+  else if (!out->weights.empty() &&
+           enl_character_get_morph_weights(context, character, out->weights.data(), count(out->weights)) != ENL_OK)
+    failed = "enl_character_get_morph_weights";
+  else if (!out->bones.empty() &&
+           enl_character_get_bone_poses(context, character, ENL_BONE_SPACE_LOCAL, out->bones.data(),
+                                        count(out->bones)) != ENL_OK)
+    failed = "enl_character_get_bone_poses";
+  else if (enl_character_get_gaze(context, character, &out->gaze) != ENL_OK)
+    failed = "enl_character_get_gaze";
+  if (!failed) return true;
+  *error = failed;
+  *error += ": ";
+  *error += enl_last_error();
+  return false;
 }
 
 const CharacterTrace* Trace::Find(const std::string& id) const {

@@ -70,6 +70,8 @@ struct FrameInputs {
   int32_t conversation = ENL_CONVERSATION_IDLE;
   bool has_target = false;
   float target[3] = {0, 0, 0};  ///< World space, when has_target.
+  /// Records an enl_character_set_state() value (`state` an ENL_STATE_*).
+  void SetState(int32_t state, float value);
 };
 
 /// One frame of one character.
@@ -82,6 +84,12 @@ struct Frame {
   float world[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};  ///< Root to world.
   FrameInputs inputs;
 };
+
+/// Reads what the C API returns of `character` now (time, weights, LOCAL bone poses, gaze)
+/// into `out`, sized from `rig`; the caller sets dt, world and inputs. False with `*error`
+/// when a call is refused.
+bool CaptureFrame(const enl_context* context, enl_character character, const RigInfo& rig,
+                  Frame* out, std::string* error);
 
 /// Everything recorded of one character.
 struct CharacterTrace {

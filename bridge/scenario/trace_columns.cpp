@@ -66,27 +66,15 @@ bool ParseColumn(const std::string& column, std::string* who, MeasureSpec* spec,
   return true;
 }
 
-bool Measurable(const CharacterTrace& c, const std::string& measure) {
-  MeasureSpec spec;
-  spec.name = measure;
-  std::vector<double> values;
-  std::string error;
-  return MeasureSeries(c, spec, &values, &error);
-}
-
 }  // namespace
 
 std::vector<std::string> DefaultColumns(const Trace& trace) {
   std::vector<std::string> columns;
-  for (const CharacterTrace& c : trace.characters) {
-    const std::string p = c.id + ".";
-    for (const char* m : {"eyelid_closure[left]", "eyelid_closure[right]"}) columns.push_back(p + m);
-    for (const char* m : {"breath_signal", "head_yaw_deg", "head_pitch_deg", "eye_yaw_deg", "eye_pitch_deg",
-                          "pspi"})
-      if (Measurable(c, m)) columns.push_back(p + m);
-    for (const char* m : {"input.fatigue", "input.pain", "input.pleasure", "input.arousal", "input.target"})
-      columns.push_back(p + m);
-  }
+  for (const CharacterTrace& c : trace.characters)
+    for (const char* m : {"eyelid_closure[left]", "eyelid_closure[right]", "breath_signal", "head_yaw_deg",
+                          "head_pitch_deg", "eye_yaw_deg", "eye_pitch_deg", "pspi", "input.fatigue",
+                          "input.pain", "input.pleasure", "input.arousal", "input.target"})
+      columns.push_back(c.id + "." + m);
   return columns;
 }
 
@@ -99,7 +87,10 @@ bool BuildTraceTable(const Trace& trace, const std::vector<std::string>& columns
     return false;
   }
   for (const Frame& f : trace.characters.front().frames) out->time.push_back(f.time);
-  const std::vector<std::string> wanted = columns.empty() ? DefaultColumns(trace) : columns;
+  // The default columns are what a plot would want; a rig that cannot show one (no eye
+  // bones, no blink, no ARKit face for PSPI) simply goes without it.
+  const bool defaults = columns.empty();
+  const std::vector<std::string> wanted = defaults ? DefaultColumns(trace) : columns;
   for (const std::string& column : wanted) {
     std::string who;
     MeasureSpec spec;
@@ -118,6 +109,7 @@ bool BuildTraceTable(const Trace& trace, const std::vector<std::string>& columns
       col.name = who == "*" ? c->id + column.substr(1) : column;
       std::string measure_error;
       if (!MeasureSeries(*c, spec, &col.values, &measure_error)) {
+        if (defaults) continue;
         *error = "column \"" + col.name + "\": " + measure_error;
         return false;
       }

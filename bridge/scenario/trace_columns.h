@@ -15,12 +15,13 @@
 
 namespace enliven::scenario {
 
-/// What a plot of the character wants to see: eyelids, breathing, head and eye angles,
-/// the strongest emotion score and its inputs, as far as the rig allows.
+/// What a plot of each character wants to see: eyelids, breathing, head and eye angles,
+/// PSPI and its inputs (BuildTraceTable leaves out those its rig cannot show).
 std::vector<std::string> DefaultColumns(const Trace& trace);
 
-/// Builds the table of `columns` (empty: DefaultColumns). False with `*error` naming the
-/// column that is malformed, unknown, not per frame, or not measurable on its rig.
+/// Builds the table of `columns` (empty: DefaultColumns, less those not measurable on the
+/// character's rig). False with `*error` naming the column that is malformed, unknown, not
+/// per frame, or (when asked for) not measurable on its rig.
 bool BuildTraceTable(const Trace& trace, const std::vector<std::string>& columns,
                      const std::string& title, TraceTable* out, std::string* error);
 

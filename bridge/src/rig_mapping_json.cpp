@@ -34,15 +34,9 @@ class Parser {
       return FailAt(e.byte > 0 ? e.byte - 1 : 0, JsonIndex::PathAt(text_, e.byte > 0 ? e.byte - 1 : 0),
                     "JSON syntax error: " + std::string(e.what()));
     } catch (const Json::out_of_range& e) {
-      // A number past a double's range (error 406) comes without a position, but the
-      // message quotes the number: point at its first occurrence.
-      const std::string what = e.what();
-      const size_t open = what.find('\''), close = what.rfind('\'');
-      size_t at = open != std::string::npos && close > open
-                      ? text_.find(std::string_view(what).substr(open + 1, close - open - 1))
-                      : std::string_view::npos;
-      if (at == std::string_view::npos) at = 0;
-      return FailAt(at, JsonIndex::PathAt(text_, at), "JSON number out of range: " + what);
+      // A number past a double's range (error 406): point at the number it quotes.
+      const size_t at = mood::json_source::QuotedOffset(text_, e.what());
+      return FailAt(at, JsonIndex::PathAt(text_, at), std::string("JSON number out of range: ") + e.what());
     }
     index_.emplace(text_);
     if (!doc.is_object()) return Fail("", "a mapping is a JSON object");
@@ -78,12 +72,7 @@ class Parser {
 
  private:
   bool Fail(const std::string& pointer, const std::string& message) {
-    size_t offset = 0;
-    if (index_) {
-      if (const JsonIndex::Entry* e = index_->Find(pointer))
-        offset = e->key != JsonIndex::kNone ? e->key : e->value;
-    }
-    return FailAt(offset, pointer, message);
+    return FailAt(index_ ? index_->OffsetOf(pointer) : 0, pointer, message);
   }
   bool FailAt(size_t offset, const std::string& pointer, const std::string& message) {
     if (error_) {

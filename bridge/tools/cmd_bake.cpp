@@ -39,11 +39,10 @@ std::string OutputFor(const std::string& out, const std::string& id, size_t coun
 int BakeScenario(const BakeOptions& b) {
   const std::string assets = AssetsDir(b.assets);
   scenario::Scenario s;
-  if (!LoadScenario(b.scenario, assets, &s)) return 1;
-  if (s.needs_assets && assets.empty()) {
-    std::fprintf(stderr, "enliven: %s needs ${ENLIVEN_ASSETS} (give --assets or set ENLIVEN_ASSETS_DIR)\n",
-                 b.scenario.c_str());
-    return kExitSkipped;
+  switch (LoadScenario(b.scenario, assets, &s)) {
+    case Loaded::kOk: break;
+    case Loaded::kFailed: return 1;
+    case Loaded::kSkipped: return kExitSkipped;
   }
   // One recorder per character, made at the first frame (the rest pose) and fed every frame.
   std::vector<enl_recorder*> recorders;
@@ -160,7 +159,7 @@ Command AddBakeCommand(CLI::App& app) {
   b->add_option("--scenario", bake->scenario,
                 "Bake this scenario's characters instead (one .glb each: OUT_ID.glb when several)")
       ->check(CLI::ExistingFile);
-  b->add_option("--assets", bake->assets, "Folder that ${ENLIVEN_ASSETS} stands for (default: $ENLIVEN_ASSETS_DIR)");
+  AddAssetsOption(b, &bake->assets);
   b->add_option("--mapping", rig->mapping, "A mapping file");
   b->add_option("-o,--out", bake->out, "The .glb to write")->capture_default_str();
   b->add_option("--seconds", bake->seconds, "Simulated seconds")->check(CLI::Range(0.1f, 3600.0f))->capture_default_str();

@@ -57,7 +57,7 @@ Command AddPlotCommand(CLI::App& app) {
   auto o = std::make_shared<PlotOptions>();
   CLI::App* cmd = app.add_subcommand(
       "plot", "Draw a trace CSV as panels over time, SVG or PNG (needs gnuplot: gnuplot-nox)");
-  cmd->add_option("trace", o->csv, "The trace CSV (enliven trace, enliven scenario --trace)")
+  cmd->add_option("trace", o->csv, "The trace CSV (enliven trace, enliven scenario --trace-dir)")
       ->required();
   cmd->add_option("-o,--out", o->out, "The image to write: .svg or .png")->required();
   // One value per --columns, so that each occurrence stays one panel.

@@ -49,13 +49,9 @@ int RunScenarios(const ScenarioOptions& o) {
   int passed = 0, failed = 0, skipped = 0;
   for (const std::string& file : o.files) {
     scenario::Scenario s;
-    if (!LoadScenario(file, assets, &s)) {
-      ++failed;
-      continue;
-    }
-    if (s.needs_assets && assets.empty()) {
-      std::printf("SKIP %s: needs ${ENLIVEN_ASSETS} (give --assets or set ENLIVEN_ASSETS_DIR)\n", file.c_str());
-      ++skipped;
+    const Loaded loaded = LoadScenario(file, assets, &s);
+    if (loaded != Loaded::kOk) {
+      ++(loaded == Loaded::kSkipped ? skipped : failed);
       continue;
     }
     if (!o.quiet) std::printf("%s: %s\n", file.c_str(), s.about.empty() ? s.name.c_str() : s.about.c_str());
@@ -95,7 +91,7 @@ Command AddScenarioCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("scenario", "Run scenario files and check their expectations (docs/scenarios.md)");
   cmd->add_option("files", o->files, "Scenario files (.json)")->check(CLI::ExistingFile);
   cmd->add_flag("--list-measures", o->list, "Print every measure and invariant with how it is computed (Markdown)");
-  cmd->add_option("--assets", o->assets, "Folder that ${ENLIVEN_ASSETS} stands for (default: $ENLIVEN_ASSETS_DIR)");
+  AddAssetsOption(cmd, &o->assets);
   cmd->add_option("--trace-dir", o->trace_dir, "Write each run's trace as FOLDER/NAME.csv");
   cmd->add_option("--columns", o->columns, "Trace columns, CHARACTER.MEASURE[PARAM] (default: eyelids, breathing, head, eyes, inputs)")
       ->delimiter(',');

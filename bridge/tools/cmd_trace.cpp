@@ -27,11 +27,10 @@ struct TraceOptions {
 int Trace(const TraceOptions& o) {
   const std::string assets = AssetsDir(o.assets);
   scenario::Scenario s;
-  if (!LoadScenario(o.file, assets, &s)) return 1;
-  if (s.needs_assets && assets.empty()) {
-    std::fprintf(stderr, "enliven: %s needs ${ENLIVEN_ASSETS} (give --assets or set ENLIVEN_ASSETS_DIR)\n",
-                 o.file.c_str());
-    return kExitSkipped;
+  switch (LoadScenario(o.file, assets, &s)) {
+    case Loaded::kOk: break;
+    case Loaded::kFailed: return 1;
+    case Loaded::kSkipped: return kExitSkipped;
   }
   scenario::RunResult run;
   if (!RunWithProgress(s, {}, &run)) return 1;
@@ -69,7 +68,7 @@ Command AddTraceCommand(CLI::App& app) {
                   "(default: eyelids, breathing, head, eyes, inputs of every character)")
       ->delimiter(',');
   cmd->add_option("--plot", o->plot, "Also plot the trace to this .svg or .png");
-  cmd->add_option("--assets", o->assets, "Folder that ${ENLIVEN_ASSETS} stands for (default: $ENLIVEN_ASSETS_DIR)");
+  AddAssetsOption(cmd, &o->assets);
   return {cmd, [o] { return Trace(*o); }};
 }
 

@@ -34,15 +34,23 @@ std::string AssetsDir(const std::string& option) {
   return env ? env : "";
 }
 
-bool LoadScenario(const std::string& path, const std::string& assets_dir, scenario::Scenario* out) {
+void AddAssetsOption(CLI::App* cmd, std::string* assets) {
+  cmd->add_option("--assets", *assets, "Folder that ${ENLIVEN_ASSETS} stands for (default: $ENLIVEN_ASSETS_DIR)");
+}
+
+Loaded LoadScenario(const std::string& path, const std::string& assets_dir, scenario::Scenario* out) {
   scenario::ParseOptions options;
   options.assets_dir = assets_dir;
   scenario::ScenarioError error;
   if (!scenario::LoadScenarioFile(path, options, out, &error)) {
     std::fprintf(stderr, "enliven: %s\n", scenario::FormatScenarioError(error).c_str());
-    return false;
+    return Loaded::kFailed;
   }
-  return true;
+  if (out->needs_assets && assets_dir.empty()) {
+    std::printf("SKIP %s: needs ${ENLIVEN_ASSETS} (give --assets or set ENLIVEN_ASSETS_DIR)\n", path.c_str());
+    return Loaded::kSkipped;
+  }
+  return Loaded::kOk;
 }
 
 bool RunWithProgress(const scenario::Scenario& s, scenario::RunOptions options,

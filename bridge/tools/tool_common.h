@@ -4,6 +4,8 @@
 
 // What several `enliven` subcommands share: opening a model as a rig.
 
+#include <CLI/CLI.hpp>
+
 #include <string>
 
 #include "enliven/enliven.h"
@@ -21,13 +23,18 @@ struct RigOptions {
 /// is left to destroy then).
 bool OpenRig(const RigOptions& o, enl_context** context, enl_rig* rig);
 
+/// Adds --assets, the folder a scenario's ${ENLIVEN_ASSETS} stands for.
+void AddAssetsOption(CLI::App* cmd, std::string* assets);
+
 /// Where scenarios find ${ENLIVEN_ASSETS}: --assets, else the environment variable
 /// ENLIVEN_ASSETS_DIR, else unknown (scenarios that need it are skipped).
 std::string AssetsDir(const std::string& option);
 
-/// Loads a scenario; prints the positioned error and returns false on failure.
-bool LoadScenario(const std::string& path, const std::string& assets_dir,
-                  scenario::Scenario* out);
+enum class Loaded { kOk, kFailed, kSkipped };
+/// Loads a scenario. kFailed: its positioned error is printed. kSkipped: it needs
+/// ${ENLIVEN_ASSETS} and `assets_dir` is empty; a SKIP line says so.
+Loaded LoadScenario(const std::string& path, const std::string& assets_dir,
+                    scenario::Scenario* out);
 
 /// Runs a scenario with a progress bar on stderr when it is a terminal and the run is
 /// long; prints why and returns false on failure.

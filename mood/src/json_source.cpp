@@ -224,6 +224,19 @@ const JsonIndex::Entry* JsonIndex::Find(const std::string& pointer) const {
   return it != entries_.end() ? &it->second : nullptr;
 }
 
+size_t JsonIndex::OffsetOf(const std::string& pointer, size_t fallback) const {
+  const Entry* e = Find(pointer);
+  if (!e) return fallback;
+  return e->key != kNone ? e->key : e->value;
+}
+
+size_t QuotedOffset(std::string_view text, std::string_view message) {
+  const size_t open = message.find('\''), close = message.rfind('\'');
+  if (open == std::string_view::npos || close <= open) return 0;
+  const size_t at = text.find(message.substr(open + 1, close - open - 1));
+  return at == std::string_view::npos ? 0 : at;
+}
+
 bool JsonIndex::FirstDuplicate(std::string* pointer, size_t* first_key, size_t* second_key) const {
   if (!has_duplicate_) return false;
   *pointer = duplicate_pointer_;

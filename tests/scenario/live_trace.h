@@ -30,9 +30,7 @@ class LiveTrace {
 
   void SetState(int32_t state, float value) {
     ASSERT_EQ(enl_character_set_state(context_, character_, state, value), ENL_OK) << enl_last_error();
-    float* fields[5] = {&inputs_.fatigue, &inputs_.pain, &inputs_.pleasure, &inputs_.arousal,
-                        &inputs_.dominance};
-    *fields[state] = value;
+    inputs_.SetState(state, value);
   }
   void SetEmotion(int32_t emotion, float value) {
     ASSERT_EQ(enl_character_set_emotion(context_, character_, emotion, value), ENL_OK);
@@ -69,24 +67,12 @@ class LiveTrace {
   double time() const { return trace_.frames.back().time; }
 
  private:
+  // As the runner records a frame (CaptureFrame), with what the test told the character.
   void Capture(float dt) {
     Frame f;
+    std::string error;
+    EXPECT_TRUE(CaptureFrame(context_, character_, trace_.rig, &f, &error)) << error;
     f.dt = dt;
-    EXPECT_EQ(enl_character_get_time(context_, character_, &f.time), ENL_OK);
-    uint32_t n = 0;
-    EXPECT_EQ(enl_character_get_morph_count(context_, character_, &n), ENL_OK);
-    f.weights.resize(n);
-    if (n) {
-      EXPECT_EQ(enl_character_get_morph_weights(context_, character_, f.weights.data(), n), ENL_OK);
-    }
-    uint32_t b = 0;
-    EXPECT_EQ(enl_character_get_bone_count(context_, character_, &b), ENL_OK);
-    f.bones.resize(b);
-    if (b) {
-      EXPECT_EQ(enl_character_get_bone_poses(context_, character_, ENL_BONE_SPACE_LOCAL, f.bones.data(), b),
-                ENL_OK);
-    }
-    EXPECT_EQ(enl_character_get_gaze(context_, character_, &f.gaze), ENL_OK);
     f.inputs = inputs_;
     trace_.frames.push_back(std::move(f));
   }

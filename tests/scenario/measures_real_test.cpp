@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "measures.h"
+#include "scenario/measure_helpers.h"
 #include "scenario/live_trace.h"
 #include "support/assets.h"
 #include "support/character_fixture.h"
@@ -19,37 +20,15 @@ namespace {
 
 using enliven::test::CharacterFixture;
 using test::LiveTrace;
-
-MeasureSpec Spec(const char* name, int side = -1, double threshold = 0) {
-  MeasureSpec s;
-  s.name = name;
-  s.side = side;
-  s.threshold = threshold;
-  return s;
-}
+using test::Mean;
+using test::Scalar;
+using test::Spec;
+using test::Values;
 
 MeasureSpec EmotionSpec(const char* name, int emotion) {
   MeasureSpec s = Spec(name);
   s.emotion = enl_emotion_name(emotion);
   return s;
-}
-
-std::vector<double> Values(const CharacterTrace& t, const MeasureSpec& s, Window w = {}) {
-  std::vector<double> v;
-  std::string error;
-  EXPECT_TRUE(Measure(t, s, w, &v, nullptr, &error)) << s.name << ": " << error;
-  return v;
-}
-
-double Scalar(const CharacterTrace& t, const MeasureSpec& s, Window w = {}) {
-  const std::vector<double> v = Values(t, s, w);
-  return v.size() == 1 ? v[0] : NAN;
-}
-
-double Mean(const std::vector<double>& v) {
-  double sum = 0;
-  for (double x : v) sum += x;
-  return v.empty() ? NAN : sum / static_cast<double>(v.size());
 }
 
 void ExpectInvariantsHold(const CharacterTrace& t) {

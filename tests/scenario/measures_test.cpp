@@ -15,10 +15,16 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "measures.h"
+#include "scenario/measure_helpers.h"
 #include "trace.h"
 
 namespace enliven::scenario {
 namespace {
+
+using test::Mean;
+using test::Scalar;
+using test::Spec;
+using test::Values;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr float kDeg = 0.017453292519943295f;
@@ -106,33 +112,6 @@ CharacterTrace MakeTrace(double fps, double seconds, const std::function<Pose(do
     trace.frames.push_back(std::move(f));
   }
   return trace;
-}
-
-MeasureSpec Spec(const char* name, int side = -1, double threshold = 0) {
-  MeasureSpec s;
-  s.name = name;
-  s.side = side;
-  s.threshold = threshold;
-  return s;
-}
-
-std::vector<double> Values(const CharacterTrace& t, const MeasureSpec& s, Window w = {}) {
-  std::vector<double> v;
-  std::string error;
-  EXPECT_TRUE(Measure(t, s, w, &v, nullptr, &error)) << s.name << ": " << error;
-  return v;
-}
-
-double Scalar(const CharacterTrace& t, const MeasureSpec& s, Window w = {}) {
-  const std::vector<double> v = Values(t, s, w);
-  EXPECT_EQ(v.size(), 1u) << s.name;
-  return v.empty() ? NAN : v[0];
-}
-
-double Mean(const std::vector<double>& v) {
-  double sum = 0;
-  for (double x : v) sum += x;
-  return v.empty() ? NAN : sum / static_cast<double>(v.size());
 }
 
 // ---- Blinks -------------------------------------------------------------------------------

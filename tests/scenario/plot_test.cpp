@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include "scenario/test_files.h"
 
 #ifndef ENLIVEN_TEST_OUTPUT_DIR
 #define ENLIVEN_TEST_OUTPUT_DIR "."
@@ -30,23 +31,13 @@
 namespace enliven::scenario {
 namespace {
 
+using test::OutputPath;
+using test::ReadAll;
+
 namespace fs = std::filesystem;
 
 const std::string kFixture =
     std::string(ENLIVEN_SOURCE_DIR) + "/tests/scenario/data/small_trace.csv";
-
-std::string OutputPath(const std::string& suffix) {
-  const fs::path dir = fs::path(ENLIVEN_TEST_OUTPUT_DIR) / "scenario";
-  fs::create_directories(dir);
-  std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  name.append(suffix);
-  return (dir / name).string();
-}
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 // Sets an environment variable for one test.
 class ScopedEnv {

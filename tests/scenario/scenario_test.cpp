@@ -14,9 +14,12 @@
 #include "expectations.h"
 #include "runner.h"
 #include "scenario.h"
+#include "scenario/test_files.h"
 
 namespace enliven::scenario {
 namespace {
+
+using test::ReadAll;
 
 Scenario Parse(const std::string& text, ScenarioError* error, bool* ok,
                const std::string& file = "dir/s.json") {
@@ -133,6 +136,9 @@ TEST(ScenarioFormat, ErrorsNameLineColumnAndKey) {
       {"{\"duration\": 5, \"duration\": 6, \"characters\": [{\"id\": \"a\"}]}", 1, 17, "/duration", "key given twice"},
       {"{\"duration\": 5,\n \"characters\": [{\"id\": \"a\",}]}", 2, 28, "/characters/0", "JSON syntax error"},
       {"{\"characters\": [{\"id\": \"a\"}]}", 1, 1, "", "needs \"duration\""},
+      // A number past a double's range: nlohmann gives no position, the error still has one.
+      {"{\"characters\": [{\"id\": \"a\"}],\n \"duration\": 1e999}", 2, 14, "/duration",
+       "JSON number out of range"},
   };
   for (const Case& c : cases) {
     const ScenarioError e = MustFail(c.text);
@@ -153,15 +159,10 @@ TEST(ScenarioFormat, AFolderOrAMissingFileIsAClearError) {
   EXPECT_NE(e.message.find("cannot be read"), std::string::npos) << e.message;
 }
 
-std::string ReadDoc(const char* path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 // Every scenario of the suite parses, says where its figures come from, has a check and is
 // listed in docs/scenarios.md.
 TEST(ScenarioFormat, EverySuiteFileParses) {
-  const std::string doc = ReadDoc(ENLIVEN_SOURCE_DIR "/docs/scenarios.md");
+  const std::string doc = ReadAll(ENLIVEN_SOURCE_DIR "/docs/scenarios.md");
   ASSERT_FALSE(doc.empty());
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(ENLIVEN_SOURCE_DIR "/tests/scenarios")) {
@@ -184,7 +185,7 @@ TEST(ScenarioFormat, EverySuiteFileParses) {
 // docs/scenarios.md's tables are `enliven scenario --list-measures`: every measure and
 // invariant the parser knows is documented there.
 TEST(ScenarioFormat, EveryMeasureIsDocumented) {
-  const std::string doc = ReadDoc(ENLIVEN_SOURCE_DIR "/docs/scenarios.md");
+  const std::string doc = ReadAll(ENLIVEN_SOURCE_DIR "/docs/scenarios.md");
   for (const MeasureInfo& m : MeasureNames())
     EXPECT_NE(doc.find(std::string("| `").append(m.name).append("` |")), std::string::npos) << m.name;
   for (const InvariantInfo& i : InvariantNames())

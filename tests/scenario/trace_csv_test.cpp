@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include "scenario/test_files.h"
 
 #ifndef ENLIVEN_TEST_OUTPUT_DIR
 #define ENLIVEN_TEST_OUTPUT_DIR "."
@@ -19,16 +20,9 @@
 namespace enliven::scenario {
 namespace {
 
-namespace fs = std::filesystem;
+using test::OutputPath;
 
-// One file per test: ctest runs the tests of this binary in parallel processes.
-std::string OutputPath(const std::string& extension) {
-  const fs::path dir = fs::path(ENLIVEN_TEST_OUTPUT_DIR) / "scenario";
-  fs::create_directories(dir);
-  std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  name.append(extension);
-  return (dir / name).string();
-}
+namespace fs = std::filesystem;
 
 std::string WriteText(const std::string& text) {
   const std::string path = OutputPath(".csv");

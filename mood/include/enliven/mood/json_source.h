@@ -20,6 +20,11 @@ std::string EscapePointerToken(std::string_view token);
 /// 1-based line and column (in bytes) of a byte offset; the end of the text counts.
 void LineColumn(std::string_view text, size_t offset, int* line, int* column);
 
+/// nlohmann-json's error 406 (a number past a double's range) carries no position, but its
+/// message quotes the number: the offset of the quoted text's first occurrence in `text`,
+/// or 0 when there is none.
+size_t QuotedOffset(std::string_view text, std::string_view message);
+
 class JsonIndex {
  public:
   static constexpr size_t kNone = static_cast<size_t>(-1);
@@ -35,6 +40,10 @@ class JsonIndex {
 
   /// The entry of `pointer` ("" for the root), or null.
   const Entry* Find(const std::string& pointer) const;
+
+  /// Where a message about `pointer` points: its key (an object member) or else its value;
+  /// `fallback` when the pointer is not in the text.
+  size_t OffsetOf(const std::string& pointer, size_t fallback = 0) const;
 
   /// The first key (in text order) that repeats one before it in the same object: its
   /// pointer and the offsets of both occurrences. False if none.
