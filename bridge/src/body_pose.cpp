@@ -138,7 +138,7 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
 
 void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& breathing,
                      const animation::GripOutput& grip, const animation::IdleNoiseOutput& noise,
-                     animation::Transform* offsets) {
+                     bool fingers, animation::Transform* offsets) {
   auto slot = [&](BoneRole r) -> animation::Transform& {
     return offsets[body.slot[static_cast<int>(r)]];
   };
@@ -158,6 +158,7 @@ void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& 
                                 noise.right_shoulder_rad[1], noise.right_shoulder_rad[2]);
   // The neck and head (with their noise) are the gaze stage's: it turns them and scales
   // their noise down while the character tracks a target.
+  if (!fingers) return;
   // sin/cos of every half curl as one vector loop over the whole grip output (the
   // polynomial is most of this pass), then the bound joints' writes. The ring and little
   // fingers' lanes are computed and dropped: cheaper than gathering the bound curls first,
@@ -178,6 +179,14 @@ void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& 
     const float s = sin_half[k];
     offsets[f.slot].rotation = glm::quat(cos_half[k], f.axis.x * s, f.axis.y * s, f.axis.z * s);
   }
+}
+
+void RestBodyPose(const BodyBinding& body, bool fingers_only, animation::Transform* offsets) {
+  for (const BodyBinding::FingerJoint& f : body.fingers) offsets[f.slot] = animation::Transform{};
+  if (fingers_only) return;
+  for (BoneRole r : {BoneRole::kBreastbone, BoneRole::kChest, BoneRole::kLeftShoulder,
+                     BoneRole::kRightShoulder})
+    offsets[body.slot[static_cast<int>(r)]] = animation::Transform{};
 }
 
 }  // namespace enliven::bridge

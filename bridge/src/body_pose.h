@@ -50,8 +50,13 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
 
 /// Writes the offsets of the bones the body controllers own. `offsets` has one slot per
 /// driven bone plus the scratch slot that unbound roles write to.
+/// Without `fingers` the finger joints are left as they are (ENL_LOD_NO_FINGERS).
 void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& breathing,
                      const animation::GripOutput& grip, const animation::IdleNoiseOutput& noise,
-                     animation::Transform* offsets);
+                     bool fingers, animation::Transform* offsets);
+
+/// Puts the bones ComposeBodyPose writes back to rest: only the fingers, or all of them
+/// (breastbone, chest, shoulders, fingers). For the levels of detail that stop writing them.
+void RestBodyPose(const BodyBinding& body, bool fingers_only, animation::Transform* offsets);
 
 }  // namespace enliven::bridge

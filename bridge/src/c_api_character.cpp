@@ -112,6 +112,18 @@ enl_result enl_update_characters(enl_context* context, const enl_character* char
   });
 }
 
+enl_result enl_character_set_lod(enl_context* context, enl_character character, int32_t lod) {
+  return enliven::bridge::Guarded(context, "enl_character_set_lod", [&]() -> enl_result {
+    constexpr const char* fn = "enl_character_set_lod";
+    uint32_t i;
+    ENL_TRY(ResolveCharacter(context, character, fn, &i));
+    if (lod < 0 || lod >= static_cast<int32_t>(enliven::bridge::kLodCount))
+      return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: unknown level of detail %d", fn, lod);
+    context->characters.SetLod(i, static_cast<enliven::bridge::Lod>(lod));
+    return ENL_OK;
+  });
+}
+
 enl_result enl_character_get_morph_count(const enl_context* context, enl_character character,
                                          uint32_t* out_count) {
   return enliven::bridge::Guarded(context, "enl_character_get_morph_count", [&]() -> enl_result {

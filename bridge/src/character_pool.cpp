@@ -60,6 +60,8 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
       weights_(HookAllocator<float*>(hooks)),
       time_(HookAllocator<double>(hooks)),
       expression_set_(HookAllocator<uint32_t>(hooks)),
+      pose_serial_(HookAllocator<uint32_t>(hooks)),
+      lod_(HookAllocator<uint8_t>(hooks)),
       pose_(HookAllocator<PoseBuffers>(hooks)),
       gaze_(hooks),
       mood_(hooks) {
@@ -87,6 +89,8 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
   weights_.reserve(capacity_);
   time_.reserve(capacity_);
   expression_set_.reserve(capacity_);
+  pose_serial_.reserve(capacity_);
+  lod_.reserve(capacity_);
   pose_.reserve(capacity_);
   gaze_.Reserve(capacity_);
   mood_.Reserve(capacity_);
@@ -147,6 +151,8 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   noise_out_.push_back(animation::IdleNoiseOutput{});
   time_.push_back(0.0);
   expression_set_.push_back(0);
+  pose_serial_.push_back(0);
+  lod_.push_back(static_cast<uint8_t>(Lod::kFull));
   pose_.push_back(std::move(pose));
   weights_.push_back(pose_.back().weights.data());
   gaze_.Push(seed);
@@ -178,6 +184,8 @@ void CharacterPool::Destroy(uint32_t dense) {
   SwapRemove(weights_, dense);
   SwapRemove(time_, dense);
   SwapRemove(expression_set_, dense);
+  SwapRemove(pose_serial_, dense);
+  SwapRemove(lod_, dense);
   SwapRemove(pose_, dense);
   gaze_.SwapRemove(dense);
   mood_.SwapRemove(dense);
@@ -185,6 +193,15 @@ void CharacterPool::Destroy(uint32_t dense) {
   slot_dense_[slot] = kInvalid;
   slot_generation_[slot] = (slot_generation_[slot] + 1) & kGenerationMask;
   free_slots_.push_back(slot);
+}
+
+void CharacterPool::SetLod(uint32_t i, Lod lod) {
+  if (lod == Lod::kNoFingers || lod == Lod::kFaceOnly) {
+    PoseBuffers& pose = pose_[i];
+    RestBodyPose(pose.rig->body, lod == Lod::kNoFingers, pose.offsets.data());
+    TouchPose(i);
+  }
+  lod_[i] = static_cast<uint8_t>(lod);
 }
 
 int CharacterPool::AcquireUpdateSlot() { return AcquireBit(busy_updates_, kMaxConcurrentUpdates); }
@@ -202,15 +219,34 @@ bool CharacterPool::Update(uint32_t first, uint32_t count, float dt) {
 }
 
 void CharacterPool::UpdateInSlot(uint32_t first, uint32_t count, float dt, int update_slot) {
-  const std::span<animation::BlinkDrives> blink_drives = Slice(blink_drives_, first, count);
+  // Each group of characters goes through every stage before the next group starts, so
+  // what one stage writes is still in cache when the next reads it (a stage sweeping all
+  // 10 000 characters first left ~3 KB each to fetch again).
+  for (uint32_t g = first; g < first + count; g += kUpdateGroup) {
+    const uint32_t n = std::min(kUpdateGroup, first + count - g);
+    RunMoodStage(g, n, dt);
+    RunBodyStage(g, n, dt);
+    RunGazeStage(g, n, dt);
+    RunBlinkStage(g, n, dt);
+    RunFaceStage(g, n, dt);
+    if (!expression_sets_.empty()) RunExpressions(g, n, static_cast<uint32_t>(update_slot));
+    RunRetargetStage(g, n);
+  }
+}
 
-  // 1. AI state -> smoothed affect -> profile outputs -> drives (the game's own drive
-  //    settings modulated by the profile).
+// 1. AI state -> smoothed affect -> profile outputs -> drives (the game's own drive
+//    settings modulated by the profile).
+void CharacterPool::RunMoodStage(uint32_t first, uint32_t count, float dt) {
   mood_.Run(first, count, dt);
-  mood::DriveMappingJob{Slice(ai_, first, count), Slice(base_, first, count), blink_drives}.Run();
+  mood::DriveMappingJob{Slice(ai_, first, count), Slice(base_, first, count),
+                        Slice(blink_drives_, first, count)}
+      .Run();
   ApplyProfileDrives(first, count);
-  // 2. Body controllers, each over the whole range, and their bone offsets: the chest's
-  //    rotation is the frame the gaze chain hangs from.
+}
+
+// 2. Body controllers and their bone offsets: the chest's rotation is the frame the gaze
+//    chain hangs from.
+void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
   animation::BreathingJob{dt, &breathing_params_, Slice(breathing_drives_, first, count),
                           Slice(breathing_, first, count), Slice(breathing_out_, first, count)}
       .Run();
@@ -221,35 +257,51 @@ void CharacterPool::UpdateInSlot(uint32_t first, uint32_t count, float dt, int u
                           Slice(noise_, first, count), Slice(noise_out_, first, count)}
       .Run();
   for (uint32_t i = first; i < first + count; ++i) {
+    const auto lod = static_cast<Lod>(lod_[i]);
+    if (lod >= Lod::kFaceOnly) continue;
     PoseBuffers& pose = pose_[i];
     ComposeBodyPose(pose.rig->body, breathing_out_[i], grip_out_[i], noise_out_[i],
-                    pose.offsets.data());
+                    lod == Lod::kFull, pose.offsets.data());
   }
-  // 3. Gaze: wander or look-at, eyes/head/neck offsets; a large shift requests a blink,
-  //    which the blink job below starts in this same frame.
+}
+
+// 3. Gaze: wander or look-at, eyes/head/neck offsets; a large shift requests a blink,
+//    which the blink stage starts in this same frame.
+void CharacterPool::RunGazeStage(uint32_t first, uint32_t count, float dt) {
   gaze_.Run(first, count, dt, std::span<PoseBuffers>(pose_.data(), pose_.size()),
             std::span<const animation::IdleNoiseOutput>(noise_out_.data(), noise_out_.size()),
-            std::span<animation::BlinkState>(blink_.data(), blink_.size()));
+            std::span<animation::BlinkState>(blink_.data(), blink_.size()),
+            std::span<const uint8_t>(lod_.data(), lod_.size()));
+}
+
+void CharacterPool::RunBlinkStage(uint32_t first, uint32_t count, float dt) {
   animation::BlinkJob blink;
   blink.dt = dt;
   blink.params = &blink_params_;
-  blink.drives = blink_drives;
+  blink.drives = Slice(blink_drives_, first, count);
   blink.states = Slice(blink_, first, count);
   blink.out_left = Slice(blink_left_, first, count);
   blink.out_right = Slice(blink_right_, first, count);
   blink.Run();
-  // 4. Morph weights: the profile's face, then what rides on it (noise, lids, blinks,
-  //    gaze), scattered to the indices bound at creation.
+}
+
+// 4. Morph weights: the profile's face, then what rides on it (noise, lids, blinks,
+//    gaze), scattered to the indices bound at creation.
+void CharacterPool::RunFaceStage(uint32_t first, uint32_t count, float dt) {
   for (uint32_t i = first; i < first + count; ++i) {
-    WriteFace(i);
     time_[i] += dt;
+    if (static_cast<Lod>(lod_[i]) == Lod::kOffScreen) continue;
+    WriteFace(i);
+    ++pose_serial_[i];
   }
-  // 5. Channel expressions, after every controller.
-  if (!expression_sets_.empty()) RunExpressions(first, count, static_cast<uint32_t>(update_slot));
-  // 6. The rig's own expressions and morphs, from the finished face (rigs without ARKit
-  //    targets: VRM presets, mapped emotions).
+}
+
+// 6. The rig's own expressions and morphs, from the finished face (rigs without ARKit
+//    targets: VRM presets, mapped emotions). After the channel expressions (5).
+void CharacterPool::RunRetargetStage(uint32_t first, uint32_t count) {
   for (uint32_t i = first; i < first + count; ++i)
-    if (!pose_[i].rig->retarget.empty()) RunRetarget(i);
+    if (!pose_[i].rig->retarget.empty() && static_cast<Lod>(lod_[i]) != Lod::kOffScreen)
+      RunRetarget(i);
 }
 
 void CharacterPool::ApplyProfileDrives(uint32_t first, uint32_t count) {
@@ -424,7 +476,7 @@ void ResetOutputs(PoseBuffers& pose, const animation::ExpressionSet& set) {
 void CharacterPool::RunExpressions(uint32_t first, uint32_t count, uint32_t update_slot) {
   for (uint32_t i = first; i < first + count; ++i) {
     const uint32_t id = expression_set_[i];
-    if (id == 0) continue;
+    if (id == 0 || static_cast<Lod>(lod_[i]) == Lod::kOffScreen) continue;
     ExpressionSlot& slot = expression_sets_[id - 1];
     animation::ExpressionEvaluator& ev = *slot.evaluators[update_slot];
     PoseBuffers& pose = pose_[i];

@@ -79,6 +79,17 @@ struct PoseBuffers {
   uint32_t bone_count() const { return static_cast<uint32_t>(offsets.size() - 1); }
 };
 
+/// How much of a character's pose an update writes (set by the engine per character, e.g.
+/// from its distance to the camera). Every tier advances the whole state (blinks,
+/// breathing, mood, gaze timing), so a character that comes back keeps its rhythm.
+enum class Lod : uint8_t {
+  kFull = 0,
+  kNoFingers = 1,  ///< No finger curls (they rest) and no vergence (parallel eyes).
+  kFaceOnly = 2,   ///< Face weights, eyes, head and neck; the body's bones rest.
+  kOffScreen = 3,  ///< State advances; no pose is written (the last one stays).
+};
+inline constexpr uint8_t kLodCount = 4;
+
 struct CharacterSetup {
   std::shared_ptr<const RigEntry> rig;
   uint64_t seed = 0;
@@ -143,6 +154,14 @@ class CharacterPool {
   const PoseBuffers& pose(uint32_t i) const { return pose_[i]; }
   PoseBuffers& mutable_pose(uint32_t i) { return pose_[i]; }
   double time(uint32_t i) const { return time_[i]; }
+  /// Counts the writes of character i's pose: each update that writes it, and each call
+  /// that changes it outside an update. Equal serials mean equal outputs, so a reader can
+  /// skip a character whose serial it has already seen (enl_read_poses).
+  uint32_t pose_serial(uint32_t i) const { return pose_serial_[i]; }
+  void TouchPose(uint32_t i) { ++pose_serial_[i]; }
+  Lod lod(uint32_t i) const { return static_cast<Lod>(lod_[i]); }
+  /// Sets the tier; what the new tier no longer writes goes back to rest at once.
+  void SetLod(uint32_t i, Lod lod);
 
   /// Expression sets: added once (allocates evaluators), then assigned to characters.
   /// Returns the set's id (never 0), 0 when the table is full. May throw bad_alloc.
@@ -168,7 +187,17 @@ class CharacterPool {
     std::array<std::unique_ptr<animation::ExpressionEvaluator>, kMaxConcurrentUpdates> evaluators;
   };
 
+  /// Characters per group that goes through all the stages at once (the group's state,
+  /// a few hundred bytes each, stays in L2).
+  static constexpr uint32_t kUpdateGroup = 64;
+  // The stages of one frame, in order; each reads what the ones before it wrote.
+  void RunMoodStage(uint32_t first, uint32_t count, float dt);
+  void RunBodyStage(uint32_t first, uint32_t count, float dt);
+  void RunGazeStage(uint32_t first, uint32_t count, float dt);
+  void RunBlinkStage(uint32_t first, uint32_t count, float dt);
+  void RunFaceStage(uint32_t first, uint32_t count, float dt);
   void RunExpressions(uint32_t first, uint32_t count, uint32_t update_slot);
+  void RunRetargetStage(uint32_t first, uint32_t count);
   void ApplyProfileDrives(uint32_t first, uint32_t count);
   void WriteFace(uint32_t i);
   void RunRetarget(uint32_t i);
@@ -209,6 +238,8 @@ class CharacterPool {
   Vec<float*> weights_;  ///< pose_[i].weights.data(), for the write pass.
   Vec<double> time_;
   Vec<uint32_t> expression_set_;  ///< Slot + 1 in expression_sets_; 0: none.
+  Vec<uint32_t> pose_serial_;
+  Vec<uint8_t> lod_;  ///< Lod per character.
   Vec<PoseBuffers> pose_;  // Moving one keeps its buffers where they are.
   GazeStage gaze_;         // The gaze's own per-character arrays, indexed alike.
   MoodStage mood_;         // Affect and profile per character, indexed alike.

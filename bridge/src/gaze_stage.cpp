@@ -170,7 +170,7 @@ void GazeStage::SwapRemove(uint32_t i) {
 
 void GazeStage::Run(uint32_t first, uint32_t count, float dt, std::span<PoseBuffers> poses,
                     std::span<const animation::IdleNoiseOutput> noise,
-                    std::span<animation::BlinkState> blinks) {
+                    std::span<animation::BlinkState> blinks, std::span<const uint8_t> lods) {
   const GazeSettings& s = settings_;
   const float step = std::min(dt, animation::kGazeMaxStep);
   // 0. Conversation: mutual-gaze and aversion bouts while talking to the target. The
@@ -253,6 +253,15 @@ void GazeStage::Run(uint32_t first, uint32_t count, float dt, std::span<PoseBuff
     const animation::LookAtTracker& tr = tracker_[i];
     const animation::IdleNoiseOutput& n = noise[i];
     GazeFrame& f = frame_[i];
+    const auto lod = static_cast<Lod>(lods[i]);
+    // Off screen only the state moves on: the shift blinks below (they are part of the
+    // blink rhythm); the eyes, head and neck are aimed again when the pose is next written.
+    if (lod == Lod::kOffScreen) {
+      f.tracking = tr.influence;
+      f.reachable = in.has_target && solution_[i].reachable ? 1 : 0;
+      TriggerShiftBlink(i, blinks[i]);
+      continue;
+    }
     const Axes a = AxesInP(g, in.facing);
 
     const float k = 1.0f - (1.0f - s.tracking_noise_scale) * tr.influence;
@@ -285,7 +294,10 @@ void GazeStage::Run(uint32_t first, uint32_t count, float dt, std::span<PoseBuff
     const bool tracking = gaze_drives_[i].has_target != 0;
     glm::vec3 target_p(0.0f);
     float goal_distance = s.idle_fixation;
-    if (tracking) {
+    // Without vergence (a distant character) the eyes converge at the idle distance and
+    // the time on target is not measured: no inverse of the chain's frame.
+    const bool vergence_on = lod == Lod::kFull;
+    if (tracking && vergence_on) {
       target_p = glm::vec3(glm::inverse(ChainParentWorldOf(in, g, pose)) * glm::vec4(in.target, 1.0f));
       goal_distance = std::max(glm::length(target_p - g.eye_mid), s.near_point);
     }
@@ -342,21 +354,26 @@ void GazeStage::Run(uint32_t first, uint32_t count, float dt, std::span<PoseBuff
     f.tracking = tr.influence;
     f.reachable = in.has_target && solution_[i].reachable ? 1 : 0;
     const bool on_target =
-        tracking && glm::dot(f.direction_p, glm::normalize(target_p - eye_mid)) >=
-                        std::cos(s.on_target_tolerance);
+        tracking && vergence_on &&
+        glm::dot(f.direction_p, glm::normalize(target_p - eye_mid)) >= std::cos(s.on_target_tolerance);
     f.time_on_target = on_target ? f.time_on_target + dt : 0.0f;
+    TriggerShiftBlink(i, blinks[i]);
+  }
+}
 
-    // A large shift (the job's gaze this far from where it is asked to go) blinks most of
-    // the time; re-armed once the gaze has nearly arrived.
-    const float lag_yaw = gaze_drives_[i].desired_yaw - o.gaze_yaw;
-    const float lag_pitch = gaze_drives_[i].desired_pitch - o.gaze_pitch;
-    const float lag = std::sqrt(lag_yaw * lag_yaw + lag_pitch * lag_pitch);
-    if (blink_armed_[i] && lag > s.shift_blink_threshold) {
-      blink_armed_[i] = 0;
-      if (rng_[i].Uniform() < s.shift_blink_probability) animation::RequestBlink(blinks[i]);
-    } else if (!blink_armed_[i] && lag < 0.5f * s.shift_blink_threshold) {
-      blink_armed_[i] = 1;
-    }
+void GazeStage::TriggerShiftBlink(uint32_t i, animation::BlinkState& blink) {
+  // A large shift (the job's gaze this far from where it is asked to go) blinks most of
+  // the time; re-armed once the gaze has nearly arrived.
+  const GazeSettings& s = settings_;
+  const animation::GazeOutput& o = gaze_out_[i];
+  const float lag_yaw = gaze_drives_[i].desired_yaw - o.gaze_yaw;
+  const float lag_pitch = gaze_drives_[i].desired_pitch - o.gaze_pitch;
+  const float lag = std::sqrt(lag_yaw * lag_yaw + lag_pitch * lag_pitch);
+  if (blink_armed_[i] && lag > s.shift_blink_threshold) {
+    blink_armed_[i] = 0;
+    if (rng_[i].Uniform() < s.shift_blink_probability) animation::RequestBlink(blink);
+  } else if (!blink_armed_[i] && lag < 0.5f * s.shift_blink_threshold) {
+    blink_armed_[i] = 1;
   }
 }
 

@@ -153,10 +153,12 @@ class GazeStage {
 
   /// Advances characters [first, first + count): solves, moves the joints, writes the
   /// neck/head/eye offsets into `poses` (after the body pose, whose chest rotation moves
-  /// the chain's parent), and requests blinks in `blinks` for large shifts.
+  /// the chain's parent), and requests blinks in `blinks` for large shifts. `lods`
+  /// (character_pool.h's Lod per character): no vergence from kNoFingers on, no pose
+  /// (nor the eye aim that only feeds it) for kOffScreen; the state advances at every tier.
   void Run(uint32_t first, uint32_t count, float dt, std::span<PoseBuffers> poses,
            std::span<const animation::IdleNoiseOutput> noise,
-           std::span<animation::BlinkState> blinks);
+           std::span<animation::BlinkState> blinks, std::span<const uint8_t> lods);
 
   /// Writes character i's eyeLook weights and adds its lids' rise to the profile's eyeWide
   /// (its eyeBlink share, lid_down, is merged with the blink by the caller).
@@ -167,6 +169,8 @@ class GazeStage {
   glm::mat4 ChainParentWorld(uint32_t i, const PoseBuffers& pose) const;
 
  private:
+  void TriggerShiftBlink(uint32_t i, animation::BlinkState& blink);
+
   GazeSettings settings_;
   Vec<GazeInput> input_;
   Vec<animation::SaccadeDrives> saccade_drives_;

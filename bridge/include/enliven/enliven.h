@@ -350,6 +350,27 @@ ENL_API enl_result enl_update_characters(enl_context* context,
                                          const enl_character* characters, uint32_t count,
                                          float dt);
 
+/** Level of detail: how much of a character's pose its updates write. Every tier advances
+ * the whole state (blinks, breathing, mood, the gaze's timing and targets), so a
+ * character that comes back keeps its rhythm; only the writing, and the work that only
+ * feeds it, is skipped. */
+typedef enum enl_lod {
+  ENL_LOD_FULL = 0,        /**< Everything (the default). */
+  ENL_LOD_NO_FINGERS = 1,  /**< No finger curls (the fingers rest) and no vergence (the
+                                eyes look parallel): a character a few metres away. */
+  ENL_LOD_FACE_ONLY = 2,   /**< Face weights, eyes, head and neck; breathing bones,
+                                shoulders and fingers rest. */
+  ENL_LOD_OFF_SCREEN = 3   /**< State advances, no pose is written: the last pose stays
+                                and its serial (enl_read_poses) does not change. Back on
+                                screen, the eyes re-aim within their speed limit. */
+} enl_lod;
+
+/** Sets a character's level of detail (enl_lod). What the new tier no longer writes goes
+ * back to rest at once. Default ENL_LOD_FULL.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (unknown tier), ENL_ERROR_INVALID_HANDLE. */
+ENL_API enl_result enl_character_set_lod(enl_context* context, enl_character character,
+                                         int32_t lod);
+
 /* ---- Reading the pose ------------------------------------------------------------- */
 
 /** Number of morph weights in the character's pose (the rig's morph-target count). */
