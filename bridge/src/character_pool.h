@@ -84,7 +84,7 @@ struct PoseBuffers {
 /// breathing, mood, gaze timing), so a character that comes back keeps its rhythm.
 enum class Lod : uint8_t {
   kFull = 0,
-  kNoFingers = 1,  ///< No finger curls (they rest) and no vergence (parallel eyes).
+  kNoFingers = 1,  ///< No finger curls (they rest); the eyes converge at the idle distance.
   kFaceOnly = 2,   ///< Face weights, eyes, head and neck; the body's bones rest.
   kOffScreen = 3,  ///< State advances; no pose is written (the last one stays).
 };

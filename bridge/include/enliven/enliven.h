@@ -356,8 +356,9 @@ ENL_API enl_result enl_update_characters(enl_context* context,
  * feeds it, is skipped. */
 typedef enum enl_lod {
   ENL_LOD_FULL = 0,        /**< Everything (the default). */
-  ENL_LOD_NO_FINGERS = 1,  /**< No finger curls (the fingers rest) and no vergence (the
-                                eyes look parallel): a character a few metres away. */
+  ENL_LOD_NO_FINGERS = 1,  /**< No finger curls (the fingers rest) and no vergence on a
+                                target (the eyes converge at the idle 2 m, and the time on
+                                target is not counted): a character a few metres away. */
   ENL_LOD_FACE_ONLY = 2,   /**< Face weights, eyes, head and neck; breathing bones,
                                 shoulders and fingers rest. */
   ENL_LOD_OFF_SCREEN = 3   /**< State advances, no pose is written: the last pose stays
