@@ -234,6 +234,40 @@ void CharacterPool::UpdateInSlot(uint32_t first, uint32_t count, float dt, int u
   }
 }
 
+const char* CharacterPool::StageName(Stage stage) {
+  switch (stage) {
+    case Stage::kMood: return "mood";
+    case Stage::kBody: return "body";
+    case Stage::kGaze: return "gaze";
+    case Stage::kBlink: return "blink";
+    case Stage::kFace: return "face";
+    case Stage::kExpressions: return "expressions";
+    case Stage::kRetarget: return "retarget";
+  }
+  return "?";
+}
+
+bool CharacterPool::RunStageAlone(Stage stage, uint32_t first, uint32_t count, float dt) {
+  const int slot = AcquireUpdateSlot();
+  if (slot < 0) return false;
+  for (uint32_t g = first; g < first + count; g += kUpdateGroup) {
+    const uint32_t n = std::min(kUpdateGroup, first + count - g);
+    switch (stage) {
+      case Stage::kMood: RunMoodStage(g, n, dt); break;
+      case Stage::kBody: RunBodyStage(g, n, dt); break;
+      case Stage::kGaze: RunGazeStage(g, n, dt); break;
+      case Stage::kBlink: RunBlinkStage(g, n, dt); break;
+      case Stage::kFace: RunFaceStage(g, n, dt); break;
+      case Stage::kExpressions:
+        if (!expression_sets_.empty()) RunExpressions(g, n, static_cast<uint32_t>(slot));
+        break;
+      case Stage::kRetarget: RunRetargetStage(g, n); break;
+    }
+  }
+  ReleaseUpdateSlot(slot);
+  return true;
+}
+
 // 1. AI state -> smoothed affect -> profile outputs -> drives (the game's own drive
 //    settings modulated by the profile).
 void CharacterPool::RunMoodStage(uint32_t first, uint32_t count, float dt) {

@@ -132,6 +132,15 @@ class CharacterPool {
     return true;
   }
 
+  /// The stages of a frame, in the order Update runs them.
+  enum class Stage : uint8_t { kMood, kBody, kGaze, kBlink, kFace, kExpressions, kRetarget };
+  static constexpr int kStageCount = 7;
+  static const char* StageName(Stage stage);
+  /// Runs one stage alone over [first, first + count), on what the stages before it last
+  /// wrote: the per-stage breakdown of the benchmark (a frame is Update, all of them in
+  /// order). False when kMaxConcurrentUpdates updates are running.
+  bool RunStageAlone(Stage stage, uint32_t first, uint32_t count, float dt);
+
   // Per-character access by dense index.
   mood::AiState& ai(uint32_t i) { return ai_[i]; }
   mood::BaseDrives& base(uint32_t i) { return base_[i]; }

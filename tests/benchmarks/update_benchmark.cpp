@@ -55,7 +55,7 @@ void BM_ContextUpdate(benchmark::State& state) {
   }
   SetTimePerCharacter(state, n);
 }
-BENCHMARK(BM_ContextUpdate)->Arg(1)->Arg(100)->Arg(10000);
+BENCHMARK(BM_ContextUpdate)->Arg(1)->Arg(100)->Arg(10000)->Arg(100000);
 
 // The whole frame with every character tracking its own moving attention target (set
 // each frame through the C API, as a game would): the full gaze system at work, look-at
