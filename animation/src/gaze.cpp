@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 
 namespace enliven::animation {
 namespace {
@@ -42,6 +44,12 @@ bool MoveAxis(Axis& ax, float goal, float vmax, float accel, float h, float lo, 
     ax.speed = 0.0f;
   }
   return ax.pos != before;
+}
+
+// Bitwise equality (-0 and +0 differ, as they would in the next sub-step's bits).
+bool SameState(const GazeState& a, const GazeState& b) {
+  static_assert(offsetof(GazeState, desired_pitch) == 10 * sizeof(float));
+  return std::memcmp(&a.eye_yaw, &b.eye_yaw, 11 * sizeof(float)) == 0 && a.engaged == b.engaged;
 }
 
 }  // namespace
@@ -93,8 +101,14 @@ bool GazeJob::Run() const {
     }
     const float dy = s.desired_yaw;
     const float dp = s.desired_pitch;
+    GazeState before_step = s;
     bool moved = false;
     for (int k = 0; k < n_sub && step > 0.0f; ++k) {
+      // A sub-step is a function of the state alone (the drives and h are fixed within the
+      // frame): once one leaves the state bit for bit as it was, so would the rest, and
+      // a settled gaze skips them with the same result.
+      if (k > 0 && SameState(s, before_step)) break;
+      before_step = s;
       // Engage the head when the eyes alone would sit too far off-centre.
       if (!s.engaged) {
         const float need = Length(dy - s.chain_yaw, dp - s.chain_pitch);
