@@ -362,8 +362,9 @@ typedef enum enl_lod {
   ENL_LOD_FACE_ONLY = 2,   /**< Face weights, eyes, head and neck; breathing bones,
                                 shoulders and fingers rest. */
   ENL_LOD_OFF_SCREEN = 3   /**< State advances, no pose is written: the last pose stays
-                                and its serial (enl_read_poses) does not change. Back on
-                                screen, the eyes re-aim within their speed limit. */
+                                and its serial (enl_read_poses) does not change; the
+                                gaze queries report that pose's eyes. Back on screen, the
+                                eyes re-aim within their speed limit. */
 } enl_lod;
 
 /** Sets a character's level of detail (enl_lod). What the new tier no longer writes goes
