@@ -119,11 +119,11 @@ bool GripJob::Run() const {
     // The noise: each finger's own wander (one vector loop for both hands), each hand's
     // wander and its slow clench-and-release cycle.
     float own[kFingerLanes + kGripLanes - kGripFingerCount] = {};
-    AddGradientNoise<kFingerLanes>(s.key, kFingerStream, s.t * finger_rate, s.finger_phase, 1.0f,
-                                   own);
+    AddGradientNoise<kFingerLanes>(s.hashes[0], s.key, kFingerStream, s.t * finger_rate,
+                                   s.finger_phase, 1.0f, own);
     float wander[kGripHandCount] = {};
-    AddGradientNoise<kGripHandCount>(s.key, kWanderStream, s.t * wander_rate, s.wander_phase, 1.0f,
-                                     wander);
+    AddGradientNoise<kGripHandCount>(s.hashes[1], s.key, kWanderStream, s.t * wander_rate,
+                                     s.wander_phase, 1.0f, wander);
 
     GripOutput& o = outputs[i];
     for (int h = 0; h < kGripHandCount; ++h) {
@@ -134,7 +134,8 @@ bool GripJob::Run() const {
       // Someone tense clenches and releases; someone relaxed mostly rests.
       const float fidget_gain = rest + (1.0f - rest) * t;
       const double cycle_x = s.t * double{s.cycle_hz[h]} * kCellsPerCycle + s.cycle_phase[h];
-      const float cycle = GradientNoise(s.key, kCycleStream + static_cast<uint64_t>(h), cycle_x);
+      const float cycle =
+          GradientNoise(s.hashes[2 + h], s.key, kCycleStream + static_cast<uint64_t>(h), cycle_x);
       const float hand_fidget = cycle_amp * cycle + noise_amp * wander[h];
       // Free tension before clamping, and its held counterpart: around the hold pose with
       // a fraction of the free motion, never opening more than `margin` below it. The

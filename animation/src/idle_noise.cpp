@@ -141,9 +141,10 @@ bool IdleNoiseJob::Run() const {
     // First octave of every channel, then the finer octaves (each at double the
     // frequency) of the first kDetailChannels. Each call is one vector loop.
     float sum[kLanes] = {};
-    AddGradientNoise<kHeadSpeedChannels>(s.key, kHeadStream, s.s, s.phase, 1.0f, sum);
-    AddGradientNoise<kBodyLanes>(s.key, kBodyStream, s.s * body_ratio, s.phase + kChest, 1.0f,
-                                 sum + kChest);
+    AddGradientNoise<kHeadSpeedChannels>(s.hashes[0], s.key, kHeadStream, s.s, s.phase, 1.0f,
+                                         sum);
+    AddGradientNoise<kBodyLanes>(s.hashes[1], s.key, kBodyStream, s.s * body_ratio,
+                                 s.phase + kChest, 1.0f, sum + kChest);
     // (The finer octaves' phases: see kOctavePhaseShift.)
     float phase[kDetailChannels];
     for (int c = 0; c < kDetailChannels; ++c) phase[c] = s.phase[kChest + c];
@@ -154,8 +155,8 @@ bool IdleNoiseJob::Run() const {
           phase[c] = u - static_cast<float>(static_cast<int>(u));
         }
       }
-      AddGradientNoise<kDetailChannels>(s.key, kHeadStream + o, s.s * static_cast<double>(1u << o),
-                                        phase, weights[o], sum);
+      AddGradientNoise<kDetailChannels>(s.hashes[1 + o], s.key, kHeadStream + o,
+                                        s.s * static_cast<double>(1u << o), phase, weights[o], sum);
     }
     float v[kLanes];
     for (int c = 0; c < kLanes; ++c) v[c] = amp * peak[c] * SoftClip(sum[c] * norm[c]);

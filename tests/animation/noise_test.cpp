@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace enliven::animation {
@@ -144,6 +145,28 @@ TEST(Noise, AddGradientNoiseEqualsThePerChannelDefinition) {
       EXPECT_NEAR(sum[c], expected, 2e-6f) << "x " << x << " channel " << c;
     }
   }
+}
+
+// The cached hashes give the same bits as hashing every time, whether the coordinate
+// creeps within a cell, steps into the next, jumps ahead or goes back, from the first
+// use at cell 0 on.
+TEST(Noise, CachedHashesGiveTheSameBits) {
+  constexpr int kCount = 16;
+  float phase[kCount];
+  for (int c = 0; c < kCount; ++c) phase[c] = std::fmod(0.61f * static_cast<float>(c), 1.0f);
+  NoiseHashCache group, single;
+  const double walk[] = {0.0, 0.3, 0.99, 1.0, 1.5, 2.2, 2.9, 3.1, 9.5, 9.7, 4.0, 4.2, 1e6, 1e6 + 1.0};
+  int moved = 0;
+  for (double x : walk) {
+    const uint64_t before = group.cell;
+    float cached[kCount] = {}, direct[kCount] = {};
+    AddGradientNoise<kCount>(group, kKey, 7, x, phase, 0.5f, cached);
+    AddGradientNoise<kCount>(kKey, 7, x, phase, 0.5f, direct);
+    EXPECT_EQ(std::memcmp(cached, direct, sizeof(cached)), 0) << "x " << x;
+    EXPECT_EQ(GradientNoise(single, kKey, 3, x), GradientNoise(kKey, 3, x)) << "x " << x;
+    moved += group.cell != before;
+  }
+  EXPECT_GE(moved, 8) << "the walk moves the cache on, by one cell and by jumps";
 }
 
 // The cell is split in double, so the fraction is as exact far out as near the origin;

@@ -14,6 +14,8 @@
 #include <cstdint>
 #include <span>
 
+#include "enliven/animation/noise.h"
+
 namespace enliven::animation {
 
 inline constexpr int kGripHandCount = 2;    ///< 0 left, 1 right.
@@ -88,6 +90,8 @@ struct GripState {
   float hold[2] = {0.0f, 0.0f};
   float hold_tension[2] = {0.0f, 0.0f};
   uint32_t primed = 0;  ///< 0 until the first Run snaps to the drives.
+  /// The lattice hashes of the finger wander, the hand wander and each hand's cycle.
+  NoiseHashCache hashes[4];
 };
 
 /// One character's finger pose for this frame.

@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <span>
 
+#include "enliven/animation/noise.h"
+
 namespace enliven::animation {
 
 inline constexpr uint32_t kIdleNoiseMaxOctaves = 4;
@@ -71,6 +73,8 @@ struct IdleNoiseState {
   /// (whose noise is 0 at lattice points) never pass through zero together. Padded to
   /// whole 4-channel vectors: the last 3 are unused.
   float phase[kIdleNoiseChannelCount + 3] = {};
+  /// The lattice hashes of the head group, the body group and each finer octave.
+  NoiseHashCache hashes[2 + kIdleNoiseMaxOctaves - 1];
 };
 
 /// One character's idle offsets for this frame. Rotations are small Euler offsets

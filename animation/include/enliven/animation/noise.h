@@ -150,6 +150,43 @@ inline void AddGradientNoiseLanes(uint32_t h0, uint32_t h1, uint32_t h2, float t
   }
 }
 
+/// The lattice hashes one noise group last read, kept in the controller's state: a group
+/// stays in a cell for many frames (idle noise at its defaults for ~150 at 60 fps), so
+/// most frames hash nothing. Filled on first use; the results are the same bits as
+/// hashing every time (noise_test.cpp).
+struct NoiseHashCache {
+  /// Lattice cell of h[0]. At first one that neither it nor the next is a real cell
+  /// (those stop at kNoiseMaxCell), so the first use hashes all three.
+  uint64_t cell = ~uint64_t{0} - 1;
+  uint64_t h[3] = {};            ///< Hashes of cells cell, cell + 1, cell + 2.
+};
+
+/// The hashes of cells at, at + 1, at + 2 of `stream` of `key`, from `cache` where it
+/// holds them (moving on by one cell costs one hash).
+inline const uint64_t* CachedLatticeHashes(NoiseHashCache& cache, uint64_t key, uint64_t stream,
+                                           uint64_t at) {
+  if (at != cache.cell) {
+    if (at == cache.cell + 1) {
+      cache.h[0] = cache.h[1];
+      cache.h[1] = cache.h[2];
+    } else {
+      cache.h[0] = NoiseLatticeHash(key, stream, at);
+      cache.h[1] = NoiseLatticeHash(key, stream, at + 1);
+    }
+    cache.h[2] = NoiseLatticeHash(key, stream, at + 2);
+    cache.cell = at;
+  }
+  return cache.h;
+}
+
+/// GradientNoise with the hashes from `cache`.
+inline float GradientNoise(NoiseHashCache& cache, uint64_t key, uint64_t stream, double x) {
+  const NoiseCell at = SplitNoiseCell(x);
+  const uint64_t* h = CachedLatticeHashes(cache, key, stream, at.cell);
+  return NoiseInCell(NoiseGradient(static_cast<uint32_t>(h[0]), 0),
+                     NoiseGradient(static_cast<uint32_t>(h[1]), 0), at.t);
+}
+
 /// Adds `weight` times the noise of `kCount` channels that move together into `sum`:
 /// channel c reads stream `stream` of `key` at x + phase[c] cells, phase[c] in [0, 1)
 /// (at most kNoiseBelowOne). With its own phase each channel crosses its lattice points
@@ -158,14 +195,9 @@ inline void AddGradientNoiseLanes(uint32_t h0, uint32_t h1, uint32_t h2, float t
 /// high half of the hashes; the result equals, to float rounding of x + phase[c], that
 /// of NoiseInCell in channel c's own cell (noise_test.cpp).
 template <int kCount>
-inline void AddGradientNoise(uint64_t key, uint64_t stream, double x, const float* phase,
-                             float weight, float* sum) {
+inline void AddGradientNoiseHashed(uint64_t h0, uint64_t h1, uint64_t h2, const NoiseCell& at,
+                                   const float* phase, float weight, float* sum) {
   static_assert(kCount >= 1 && kCount <= kNoiseChannelsPerHash);
-  const NoiseCell at = SplitNoiseCell(x);
-  // With the phase, channel c is in cell `at.cell` or the next one: three lattice points.
-  const uint64_t h0 = NoiseLatticeHash(key, stream, at.cell);
-  const uint64_t h1 = NoiseLatticeHash(key, stream, at.cell + 1);
-  const uint64_t h2 = NoiseLatticeHash(key, stream, at.cell + 2);
   constexpr int kLow = kCount < 8 ? kCount : 8;
   AddGradientNoiseLanes<kLow>(static_cast<uint32_t>(h0), static_cast<uint32_t>(h1),
                               static_cast<uint32_t>(h2), at.t, phase, weight, sum);
@@ -174,6 +206,26 @@ inline void AddGradientNoise(uint64_t key, uint64_t stream, double x, const floa
         static_cast<uint32_t>(h0 >> 32), static_cast<uint32_t>(h1 >> 32),
         static_cast<uint32_t>(h2 >> 32), at.t, phase + 8, weight, sum + 8);
   }
+}
+
+template <int kCount>
+inline void AddGradientNoise(uint64_t key, uint64_t stream, double x, const float* phase,
+                             float weight, float* sum) {
+  const NoiseCell at = SplitNoiseCell(x);
+  // With the phase, channel c is in cell `at.cell` or the next one: three lattice points.
+  AddGradientNoiseHashed<kCount>(NoiseLatticeHash(key, stream, at.cell),
+                                 NoiseLatticeHash(key, stream, at.cell + 1),
+                                 NoiseLatticeHash(key, stream, at.cell + 2), at, phase, weight,
+                                 sum);
+}
+
+/// AddGradientNoise with the hashes from `cache`.
+template <int kCount>
+inline void AddGradientNoise(NoiseHashCache& cache, uint64_t key, uint64_t stream, double x,
+                             const float* phase, float weight, float* sum) {
+  const NoiseCell at = SplitNoiseCell(x);
+  const uint64_t* h = CachedLatticeHashes(cache, key, stream, at.cell);
+  AddGradientNoiseHashed<kCount>(h[0], h[1], h[2], at, phase, weight, sum);
 }
 
 }  // namespace enliven::animation
