@@ -61,6 +61,7 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
       time_(HookAllocator<double>(hooks)),
       expression_set_(HookAllocator<uint32_t>(hooks)),
       pose_serial_(HookAllocator<uint32_t>(hooks)),
+      face_stale_(HookAllocator<uint8_t>(hooks)),
       lod_(HookAllocator<uint8_t>(hooks)),
       pose_(HookAllocator<PoseBuffers>(hooks)),
       gaze_(hooks),
@@ -90,6 +91,7 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
   time_.reserve(capacity_);
   expression_set_.reserve(capacity_);
   pose_serial_.reserve(capacity_);
+  face_stale_.reserve(capacity_);
   lod_.reserve(capacity_);
   pose_.reserve(capacity_);
   gaze_.Reserve(capacity_);
@@ -152,6 +154,7 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   time_.push_back(0.0);
   expression_set_.push_back(0);
   pose_serial_.push_back(0);
+  face_stale_.push_back(1);
   lod_.push_back(static_cast<uint8_t>(Lod::kFull));
   pose_.push_back(std::move(pose));
   weights_.push_back(pose_.back().weights.data());
@@ -185,6 +188,7 @@ void CharacterPool::Destroy(uint32_t dense) {
   SwapRemove(time_, dense);
   SwapRemove(expression_set_, dense);
   SwapRemove(pose_serial_, dense);
+  SwapRemove(face_stale_, dense);
   SwapRemove(lod_, dense);
   SwapRemove(pose_, dense);
   gaze_.SwapRemove(dense);
@@ -324,8 +328,15 @@ void CharacterPool::RunBlinkStage(uint32_t first, uint32_t count, float dt) {
 void CharacterPool::RunFaceStage(uint32_t first, uint32_t count, float dt) {
   for (uint32_t i = first; i < first + count; ++i) {
     time_[i] += dt;
-    if (static_cast<Lod>(lod_[i]) == Lod::kOffScreen) continue;
-    WriteFace(i);
+    const bool changed = mood_.output_changed(i);
+    if (static_cast<Lod>(lod_[i]) == Lod::kOffScreen) {
+      face_stale_[i] |= changed ? 1 : 0;
+      continue;
+    }
+    // Only the profile changes the face's base; what rides on it is rewritten every frame.
+    const bool shared = expression_set_[i] != 0 || !pose_[i].rig->retarget.empty();
+    WriteFace(i, changed || face_stale_[i] || shared);
+    face_stale_[i] = 0;
     ++pose_serial_[i];
   }
 }
@@ -379,13 +390,16 @@ void CharacterPool::ApplyProfileDrives(uint32_t first, uint32_t count) {
   }
 }
 
-void CharacterPool::WriteFace(uint32_t i) {
+void CharacterPool::WriteFace(uint32_t i, bool base) {
   using animation::MorphChannel;
   float* w = weights_[i];
   const RigEntry& rig = *pose_[i].rig;
   const std::array<int32_t, animation::kMorphChannelCount>& at = rig.face_index;
   const mood::ProfileOutput& po = mood_.output(i);
-  for (int c = 0; c < animation::kMorphChannelCount; ++c) w[at[c]] = po.face[c];
+  // Every weight the rest of this function writes is rewritten from `po` each frame, after
+  // the base: skipping the base when it is what it was leaves the same weights.
+  if (base)
+    for (int c = 0; c < animation::kMorphChannelCount; ++c) w[at[c]] = po.face[c];
   auto index = [&](MorphChannel c) { return at[static_cast<int>(c)]; };
   auto add = [&](MorphChannel c, float v) {
     const int32_t k = index(c);
@@ -568,8 +582,10 @@ bool CharacterPool::SetExpressions(uint32_t dense, uint32_t id) {
     slot_plus_one = k + 1;
   }
   const uint32_t old = expression_set_[dense];
-  if (old != 0 && old != slot_plus_one)
+  if (old != 0 && old != slot_plus_one) {
     ResetOutputs(pose_[dense], *expression_sets_[old - 1].set);
+    face_stale_[dense] = 1;
+  }
   expression_set_[dense] = slot_plus_one;
   return true;
 }

@@ -208,7 +208,7 @@ class CharacterPool {
   void RunExpressions(uint32_t first, uint32_t count, uint32_t update_slot);
   void RunRetargetStage(uint32_t first, uint32_t count);
   void ApplyProfileDrives(uint32_t first, uint32_t count);
-  void WriteFace(uint32_t i);
+  void WriteFace(uint32_t i, bool base);
   void RunRetarget(uint32_t i);
   uint32_t ExpressionSlotOf(uint32_t id) const;
 
@@ -248,6 +248,11 @@ class CharacterPool {
   Vec<double> time_;
   Vec<uint32_t> expression_set_;  ///< Slot + 1 in expression_sets_; 0: none.
   Vec<uint32_t> pose_serial_;
+  /// The profile's face must be written in full at the next face stage: set at creation,
+  /// when an expression set went (it reset weights) and when a profile output changed
+  /// while the character was off screen. Otherwise the face stage rewrites only what
+  /// moves every frame, unless expressions or the rig's retarget also write weights.
+  Vec<uint8_t> face_stale_;
   Vec<uint8_t> lod_;  ///< Lod per character.
   Vec<PoseBuffers> pose_;  // Moving one keeps its buffers where they are.
   GazeStage gaze_;         // The gaze's own per-character arrays, indexed alike.

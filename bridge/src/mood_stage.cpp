@@ -89,7 +89,8 @@ MoodStage::MoodStage(const Hooks* h)
       profile_version_(HookAllocator<uint32_t>(h)),
       overrides_(HookAllocator<std::shared_ptr<mood::ProfileOverrides>>(h)),
       game_(HookAllocator<GameDrives>(h)),
-      output_(HookAllocator<mood::ProfileOutput>(h)) {}
+      output_(HookAllocator<mood::ProfileOutput>(h)),
+      output_changed_(HookAllocator<uint8_t>(h)) {}
 
 void MoodStage::Reserve(uint32_t n) {
   targets_.reserve(n);
@@ -100,6 +101,7 @@ void MoodStage::Reserve(uint32_t n) {
   overrides_.reserve(n);
   game_.reserve(n);
   output_.reserve(n);
+  output_changed_.reserve(n);
 }
 
 void MoodStage::Push() {
@@ -117,6 +119,7 @@ void MoodStage::Push() {
                    std::span<mood::ProfileOutput>(&out, 1), {}}
       .Run();
   output_.push_back(out);
+  output_changed_.push_back(1);
 }
 
 void MoodStage::SwapRemove(uint32_t i) {
@@ -128,6 +131,7 @@ void MoodStage::SwapRemove(uint32_t i) {
   Remove(overrides_, i);
   Remove(game_, i);
   Remove(output_, i);
+  Remove(output_changed_, i);
 }
 
 void MoodStage::SetProfileSlot(uint32_t i, uint32_t slot) {
@@ -171,7 +175,9 @@ void MoodStage::Run(uint32_t first, uint32_t count, float dt) {
   for (uint32_t i = first; i < first + count; ++i) {
     const uint32_t slot = profile_[i];
     const uint32_t version = profiles_.version(slot);
+    output_changed_[i] = 0;
     if (profile_version_[i] == version && !Moved(state_[i], evaluated_[i])) continue;
+    output_changed_[i] = 1;
     const mood::ProfileOverrides* o = overrides_[i].get();
     mood::ProfileJob job{&profiles_.at(slot), std::span<const mood::AffectState>(&state_[i], 1),
                          std::span<mood::ProfileOutput>(&output_[i], 1),

@@ -85,6 +85,8 @@ class MoodStage {
   GameDrives& game(uint32_t i) { return game_[i]; }
   const GameDrives& game(uint32_t i) const { return game_[i]; }
   const mood::ProfileOutput& output(uint32_t i) const { return output_[i]; }
+  /// Whether the last Run re-evaluated character i's profile output (it may have changed).
+  bool output_changed(uint32_t i) const { return output_changed_[i] != 0; }
 
   uint32_t profile_slot(uint32_t i) const { return profile_[i]; }
   void SetProfileSlot(uint32_t i, uint32_t slot);
@@ -111,6 +113,7 @@ class MoodStage {
   Vec<std::shared_ptr<mood::ProfileOverrides>> overrides_;
   Vec<GameDrives> game_;
   Vec<mood::ProfileOutput> output_;
+  Vec<uint8_t> output_changed_;
 };
 
 }  // namespace enliven::bridge

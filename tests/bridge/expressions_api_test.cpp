@@ -215,5 +215,27 @@ TEST(Expressions, TimeStaysExactAfterADayOfPlay) {
   EXPECT_GT(last, 0.45f);
 }
 
+// An expression that overrides a face channel and then goes leaves the profile's face
+// behind, even when the mood has long settled (the face stage rewrites the profile's
+// base only when something changed it).
+TEST(ExpressionsApi, RemovingASetBringsBackTheSettledFace) {
+  CharacterFixture f;
+  const enl_character plain = f.Create(5), with = f.Create(5);
+  for (enl_character c : {plain, with}) enl_character_set_emotion(f.context(), c, ENL_EMOTION_JOY, 1.0f);
+  enl_expression_desc d{"cheekSquintLeft", "0", 0.0f, 1.0f, 1};
+  enl_expressions set{};
+  ASSERT_EQ(enl_expressions_create(f.context(), &d, 1, &set, nullptr), ENL_OK) << enl_last_error();
+  ASSERT_EQ(enl_character_set_expressions(f.context(), with, set), ENL_OK);
+  for (int k = 0; k < 200 * 30; ++k)
+    for (enl_character c : {plain, with}) enl_character_update(f.context(), c, 1.0f / 30.0f);
+  const int smile = f.MorphIndex(with, "cheekSquintLeft");
+  ASSERT_GE(smile, 0);
+  EXPECT_EQ(f.Weights(with)[static_cast<size_t>(smile)], 0.0f) << "the expression holds it at 0";
+  ASSERT_EQ(enl_character_set_expressions(f.context(), with, enl_expressions{}), ENL_OK);
+  for (enl_character c : {plain, with}) enl_character_update(f.context(), c, 1.0f / 30.0f);
+  EXPECT_GT(f.Weights(plain)[static_cast<size_t>(smile)], 0.3f);
+  EXPECT_EQ(f.Weights(with), f.Weights(plain));
+}
+
 }  // namespace
 }  // namespace enliven::test

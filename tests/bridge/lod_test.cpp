@@ -153,6 +153,27 @@ TEST(Lod, OffScreenWritesNothingAndComesBackInStep) {
     EXPECT_TRUE(SamePose(a2[k], b2[k])) << BoneName(f, full, k);
 }
 
+// A face that changed and settled while off screen is what comes back: the face stage
+// rewrites the profile's base only when it changes, so a change it did not see must not
+// be lost (here the mood has long settled when the character returns).
+TEST(Lod, OffScreenComesBackWithTheMoodThatChangedMeanwhile) {
+  CharacterFixture f;
+  const enl_character full = f.Create(11, 15.0f), lod = f.Create(11, 15.0f);
+  UpdateBoth(f, full, lod, 30);
+  ASSERT_EQ(enl_character_set_lod(f.context(), lod, ENL_LOD_OFF_SCREEN), ENL_OK);
+  for (enl_character c : {full, lod}) enl_character_set_emotion(f.context(), c, ENL_EMOTION_JOY, 1.0f);
+  for (int k = 0; k < 200 * 30; ++k) {
+    enl_character_update(f.context(), full, 1.0f / 30.0f);
+    enl_character_update(f.context(), lod, 1.0f / 30.0f);
+  }
+  ASSERT_EQ(enl_character_set_lod(f.context(), lod, ENL_LOD_FULL), ENL_OK);
+  UpdateBoth(f, full, lod, 60);
+  const int smile = f.MorphIndex(full, "mouthSmileLeft");
+  ASSERT_GE(smile, 0);
+  EXPECT_GT(f.Weights(full)[static_cast<size_t>(smile)], 0.3f) << "joy shows on the twin";
+  EXPECT_EQ(f.Weights(full), f.Weights(lod));
+}
+
 TEST(Lod, UnknownTierIsRefused) {
   CharacterFixture f;
   const enl_character c = f.Create(1);
