@@ -112,13 +112,17 @@ struct Crowd {
 void BM_Lod(benchmark::State& state) {
   const auto n = static_cast<uint32_t>(state.range(1));
   Crowd crowd(n, static_cast<int32_t>(state.range(0)));
+  // Counted over frames of their own, outside the timed loop (whose start and end are
+  // the benchmark library's and may allocate).
+  constexpr int kCountedFrames = 60;
   const uint64_t allocations = g_allocations.load();
+  for (int f = 0; f < kCountedFrames; ++f) enl_context_update(crowd.ctx, 1.0f / 60.0f);
+  state.counters["allocs_per_frame"] =
+      static_cast<double>(g_allocations.load() - allocations) / kCountedFrames;
   for (auto _ : state) {
     enl_context_update(crowd.ctx, 1.0f / 60.0f);
     benchmark::ClobberMemory();
   }
-  state.counters["allocs_per_frame"] =
-      static_cast<double>(g_allocations.load() - allocations) / static_cast<double>(state.iterations());
   state.counters["state_bytes"] = static_cast<double>(crowd.bytes_per_character);
   SetTimePerCharacter(state, n);
 }
