@@ -9,6 +9,7 @@
 #include <glm/matrix.hpp>
 
 #include "c_api_checks.h"
+#include "pose_math.h"
 
 using enliven::bridge::CheckContext;
 using enliven::bridge::CheckPointer;
@@ -151,18 +152,11 @@ enl_result enl_character_set_facing(enl_context* context, enl_character characte
     ENL_TRY(CheckPointer(up, "up", fn));
     if (!Finite(forward, 3) || !Finite(up, 3))
       return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: forward and up must be finite", fn);
-    // Divided by the largest component first: a huge finite vector's squared length would
-    // overflow float and normalise to NaN.
-    auto shrunk = [](const float* v) {
-      const float m = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
-      return m > 0.0f ? glm::vec3(v[0] / m, v[1] / m, v[2] / m) : glm::vec3(0.0f);
-    };
-    const glm::vec3 f = shrunk(forward), u = shrunk(up);
-    if (glm::length(f) < 1e-6f || glm::length(u) < 1e-6f)
-      return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: forward and up must not be zero", fn);
+    using enliven::bridge::UnitDirection;
     enliven::animation::HeadAxes axes;
-    axes.forward = glm::normalize(f);
-    axes.up = glm::normalize(u);
+    if (!UnitDirection(glm::vec3(forward[0], forward[1], forward[2]), &axes.forward) ||
+        !UnitDirection(glm::vec3(up[0], up[1], up[2]), &axes.up))
+      return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: forward and up must not be zero", fn);
     if (std::abs(glm::dot(axes.forward, axes.up)) > 1.7e-3f)  // sin(0.1 deg)
       return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: forward and up are not perpendicular", fn);
     // Remove the remaining tilt so that the basis is exactly orthonormal.

@@ -5,6 +5,9 @@
 // Small rotation helpers shared by the per-frame pose passes (body and gaze): no libm
 // calls, exact to float rounding in the ranges the passes use.
 
+#include <algorithm>
+#include <cmath>
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
@@ -49,6 +52,18 @@ inline glm::vec3 YawPitchDirection(float yaw, float pitch, const glm::vec3& forw
   const float s_yaw = 2.0f * sy * cy, c_yaw = cy * cy - sy * sy;
   const float s_pitch = 2.0f * sp * cp, c_pitch = cp * cp - sp * sp;
   return c_pitch * (s_yaw * side + c_yaw * forward) + s_pitch * up;
+}
+
+/// `v` scaled to unit length, divided by its largest component first: a huge finite
+/// vector's squared length overflows float, and normalising it gave NaN (fuzz_mapping:
+/// a facing "up" of [2.2, 0, 1e23]; enl_character_set_facing with forward (1e20, 0, 0)).
+/// False for a zero or non-finite vector.
+inline bool UnitDirection(const glm::vec3& v, glm::vec3* out) {
+  const float m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  if (!std::isfinite(m) || !(m > 0.0f)) return false;
+  const glm::vec3 shrunk = v / m;  // largest component +-1: length in [1, sqrt 3]
+  *out = shrunk / glm::length(shrunk);
+  return true;
 }
 
 /// The rotation of a matrix's columns with their scale removed. A zero scale on one axis

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "enliven/mood/json_source.h"
+#include "pose_math.h"
 #include "rig_mapping.h"
 
 namespace enliven::bridge {
@@ -138,10 +139,8 @@ class Parser {
     } else {
       return Fail(at, "facing is \"+z\", \"-z\", \"+x\", \"-x\" or {\"forward\": [..], \"up\": [..]}");
     }
-    const float lf = glm::length(f.forward), lu = glm::length(f.up);
-    if (lf < 1e-6f || lu < 1e-6f) return Fail(at, "forward and up must not be zero");
-    f.forward /= lf;
-    f.up /= lu;
+    if (!UnitDirection(f.forward, &f.forward) || !UnitDirection(f.up, &f.up))
+      return Fail(at, "forward and up must not be zero");
     if (std::abs(glm::dot(f.forward, f.up)) > 1.7e-3f)
       return Fail(at, "forward and up are not perpendicular");
     f.up = glm::normalize(f.up - glm::dot(f.up, f.forward) * f.forward);

@@ -190,6 +190,25 @@ TEST(RigMapping, ANumberPastADoublesRangeIsRefusedWithItsPosition) {
   EXPECT_EQ(error.column, 25) << bridge::FormatMappingError(error);  // at "1e999"
 }
 
+// Found by fuzz_mapping: a facing vector with a huge component (its squared length
+// overflows float) normalised to NaN, and every bone rotation of the character was NaN.
+// Now it is the unit vector it points along.
+TEST(RigMapping, AFacingWithAHugeComponentIsStillAUnitDirection) {
+  bridge::RigMappingDesc mapping;
+  bridge::MappingError error;
+  ASSERT_TRUE(bridge::ParseRigMapping(
+      R"({"facing": {"forward": [1, 0, 0], "up": [2.20, 0, 100000000000000000000000]}})", "m",
+      &mapping, &error))
+      << bridge::FormatMappingError(error);
+  ASSERT_TRUE(mapping.facing.has_value());
+  EXPECT_FLOAT_EQ(mapping.facing->forward.x, 1.0f);
+  EXPECT_FLOAT_EQ(mapping.facing->up.z, 1.0f);
+  EXPECT_FLOAT_EQ(glm::length(mapping.facing->up), 1.0f);
+  EXPECT_FALSE(bridge::ParseRigMapping(R"({"facing": {"forward": [0, 0, 0]}})", "m", &mapping,
+                                       &error));
+  EXPECT_NE(error.message.find("must not be zero"), std::string::npos) << error.message;
+}
+
 TEST(RigMapping, MappingFilesAreReadAndBadPathsAreIoErrors) {
   ENLIVEN_ASSETS(dir);
   const fs::path out = fs::path(ENLIVEN_TEST_OUTPUT_DIR) / "rig_mapping_test.json";
