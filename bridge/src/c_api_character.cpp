@@ -6,6 +6,7 @@
 #include <new>
 
 #include "c_api_checks.h"
+#include "c_api_inputs.h"
 
 using enliven::bridge::CharacterPool;
 using enliven::bridge::CharacterSetup;
@@ -117,9 +118,8 @@ enl_result enl_character_set_lod(enl_context* context, enl_character character, 
     constexpr const char* fn = "enl_character_set_lod";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
-    if (lod < 0 || lod >= static_cast<int32_t>(enliven::bridge::kLodCount))
-      return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: unknown level of detail %d", fn, lod);
-    context->characters.SetLod(i, static_cast<enliven::bridge::Lod>(lod));
+    if (!enliven::bridge::IsLod(lod)) return enliven::bridge::FailLod(lod, "lod", fn);
+    enliven::bridge::ApplyLod(context->characters, i, lod);
     return ENL_OK;
   });
 }
@@ -287,10 +287,9 @@ enl_result enl_character_set_conversation_mode(enl_context* context, enl_charact
     constexpr const char* fn = "enl_character_set_conversation_mode";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
-    if (mode != ENL_CONVERSATION_IDLE && mode != ENL_CONVERSATION_LISTENING &&
-        mode != ENL_CONVERSATION_SPEAKING)
-      return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: unknown mode %d", fn, static_cast<int>(mode));
-    context->characters.ai(i).mode = static_cast<enliven::mood::ConversationMode>(mode);
+    if (!enliven::bridge::IsConversationMode(mode))
+      return enliven::bridge::FailConversationMode(mode, "mode", fn);
+    enliven::bridge::ApplyConversationMode(context->characters, i, mode);
     return ENL_OK;
   });
 }

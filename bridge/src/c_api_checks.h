@@ -22,9 +22,12 @@ inline enl_result CheckPointer(const void* p, const char* what, const char* fn) 
   return p ? ENL_OK : Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: %s is NULL", fn, what);
 }
 
+/// Finite and in [lo, hi] (NaN and infinities are out).
+inline bool InRange(float v, float lo, float hi) { return std::isfinite(v) && v >= lo && v <= hi; }
+
 /// `v` must be finite and in [lo, hi]; the message names `what`.
 inline enl_result CheckRange(float v, float lo, float hi, const char* what, const char* fn) {
-  if (!std::isfinite(v) || v < lo || v > hi)
+  if (!InRange(v, lo, hi))
     return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: %s %g is not in [%g, %g]", fn, what,
                 static_cast<double>(v), static_cast<double>(lo), static_cast<double>(hi));
   return ENL_OK;

@@ -9,6 +9,7 @@
 #include <glm/matrix.hpp>
 
 #include "c_api_checks.h"
+#include "c_api_inputs.h"
 
 using enliven::bridge::CheckContext;
 using enliven::bridge::CheckPointer;
@@ -123,11 +124,8 @@ enl_result enl_character_set_attention_target(enl_context* context, enl_characte
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
     ENL_TRY(CheckPointer(position, "position", fn));
-    if (!Finite(position, 3))
-      return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: the position is not finite", fn);
-    auto& in = context->characters.gaze().input(i);
-    in.target = glm::vec3(position[0], position[1], position[2]);
-    in.has_target = 1;
+    if (!Finite(position, 3)) return enliven::bridge::FailNotFinite("the position", fn);
+    enliven::bridge::ApplyAttentionTarget(context->characters, i, position);
     return ENL_OK;
   });
 }
@@ -136,7 +134,7 @@ enl_result enl_character_clear_attention_target(enl_context* context, enl_charac
   return enliven::bridge::Guarded(context, "enl_character_clear_attention_target", [&]() -> enl_result {
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, "enl_character_clear_attention_target", &i));
-    context->characters.gaze().input(i).has_target = 0;
+    enliven::bridge::ClearAttentionTarget(context->characters, i);
     return ENL_OK;
   });
 }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "c_api_checks.h"
+#include "c_api_inputs.h"
 #include "enliven/mood/affect.h"
 #include "enliven/mood/profile.h"
 
@@ -16,6 +17,8 @@ using enliven::bridge::CheckContext;
 using enliven::bridge::CheckPointer;
 using enliven::bridge::CheckRange;
 using enliven::bridge::Fail;
+using enliven::bridge::kIntensityMax;
+using enliven::bridge::kIntensityMin;
 using enliven::bridge::ResolveCharacter;
 namespace mood = enliven::mood;
 
@@ -126,30 +129,12 @@ enl_result enl_character_set_state(enl_context* context, enl_character character
     constexpr const char* fn = "enl_character_set_state";
     uint32_t i;
     ENL_TRY(ResolveCharacter(context, character, fn, &i));
-    mood::AffectTargets& t = context->characters.mood().targets(i);
-    switch (state) {
-      case ENL_STATE_FATIGUE:
-        ENL_TRY(CheckRange(value, 0.0f, 1.0f, "fatigue", fn));
-        t.fatigue = value;
-        return ENL_OK;
-      case ENL_STATE_PAIN:
-        ENL_TRY(CheckRange(value, 0.0f, 1.0f, "pain", fn));
-        t.pain = value;
-        return ENL_OK;
-      case ENL_STATE_PLEASURE:
-        ENL_TRY(CheckRange(value, -1.0f, 1.0f, "pleasure", fn));
-        t.pleasure = value;
-        return ENL_OK;
-      case ENL_STATE_AROUSAL:
-        ENL_TRY(CheckRange(value, -1.0f, 1.0f, "arousal", fn));
-        t.arousal = value;
-        return ENL_OK;
-      case ENL_STATE_DOMINANCE:
-        ENL_TRY(CheckRange(value, -1.0f, 1.0f, "dominance", fn));
-        t.dominance = value;
-        return ENL_OK;
-    }
-    return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: unknown state %d", fn, static_cast<int>(state));
+    if (!enliven::bridge::IsState(state))
+      return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: unknown state %d", fn, static_cast<int>(state));
+    const enliven::bridge::StateLimits& limits = enliven::bridge::kStateLimits[state];
+    ENL_TRY(CheckRange(value, limits.lo, limits.hi, limits.name, fn));
+    enliven::bridge::ApplyState(context->characters, i, state, value);
+    return ENL_OK;
   });
 }
 
@@ -162,8 +147,8 @@ enl_result enl_character_set_emotion(enl_context* context, enl_character charact
     if (emotion < ENL_EMOTION_JOY || emotion >= ENL_EMOTION_COUNT)
       return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: unknown emotion %d", fn,
                   static_cast<int>(emotion));
-    ENL_TRY(CheckRange(intensity, 0.0f, 1.0f, "intensity", fn));
-    context->characters.mood().targets(i).emotion[emotion] = intensity;
+    ENL_TRY(CheckRange(intensity, kIntensityMin, kIntensityMax, "intensity", fn));
+    enliven::bridge::ApplyEmotion(context->characters, i, emotion, intensity);
     return ENL_OK;
   });
 }
@@ -178,8 +163,8 @@ enl_result enl_character_set_emotion_by_name(enl_context* context, enl_character
     mood::Emotion e;
     if (!mood::EmotionFromName(name, &e))
       return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: unknown emotion '%s'", fn, name);
-    ENL_TRY(CheckRange(intensity, 0.0f, 1.0f, "intensity", fn));
-    context->characters.mood().targets(i).emotion[static_cast<int>(e)] = intensity;
+    ENL_TRY(CheckRange(intensity, kIntensityMin, kIntensityMax, "intensity", fn));
+    enliven::bridge::ApplyEmotion(context->characters, i, static_cast<int32_t>(e), intensity);
     return ENL_OK;
   });
 }
