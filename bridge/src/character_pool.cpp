@@ -151,7 +151,7 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   noise_out_.push_back(animation::IdleNoiseOutput{});
   time_.push_back(0.0);
   expression_set_.push_back(0);
-  pose_serial_.push_back(0);
+  pose_serial_.push_back(1);  // never 0 (pose_serial)
   lod_.push_back(static_cast<uint8_t>(Lod::kFull));
   pose_.push_back(std::move(pose));
   weights_.push_back(pose_.back().weights.data());
@@ -292,7 +292,7 @@ void CharacterPool::RunFaceStage(uint32_t first, uint32_t count, float dt) {
     time_[i] += dt;
     if (static_cast<Lod>(lod_[i]) == Lod::kOffScreen) continue;
     WriteFace(i);
-    ++pose_serial_[i];
+    TouchPose(i);
   }
 }
 
@@ -534,8 +534,10 @@ bool CharacterPool::SetExpressions(uint32_t dense, uint32_t id) {
     slot_plus_one = k + 1;
   }
   const uint32_t old = expression_set_[dense];
-  if (old != 0 && old != slot_plus_one)
+  if (old != 0 && old != slot_plus_one) {
     ResetOutputs(pose_[dense], *expression_sets_[old - 1].set);
+    TouchPose(dense);
+  }
   expression_set_[dense] = slot_plus_one;
   return true;
 }

@@ -156,9 +156,14 @@ class CharacterPool {
   double time(uint32_t i) const { return time_[i]; }
   /// Counts the writes of character i's pose: each update that writes it, and each call
   /// that changes it outside an update. Equal serials mean equal outputs, so a reader can
-  /// skip a character whose serial it has already seen (enl_read_poses).
+  /// skip a character whose serial it has already seen (enl_read_poses). Never 0 (a new
+  /// character starts at 1 and the count skips 0 when it wraps), so a reader's 0 means
+  /// "never read" and always differs.
   uint32_t pose_serial(uint32_t i) const { return pose_serial_[i]; }
-  void TouchPose(uint32_t i) { ++pose_serial_[i]; }
+  void TouchPose(uint32_t i) { pose_serial_[i] = NextSerial(pose_serial_[i]); }
+  static constexpr uint32_t NextSerial(uint32_t serial) {
+    return serial == 0xFFFFFFFFu ? 1u : serial + 1u;
+  }
   Lod lod(uint32_t i) const { return static_cast<Lod>(lod_[i]); }
   /// Sets the tier; what the new tier no longer writes goes back to rest at once.
   void SetLod(uint32_t i, Lod lod);
@@ -170,7 +175,7 @@ class CharacterPool {
   /// rest. False for an id that is not alive.
   bool RemoveExpressionSet(uint32_t id);
   /// Gives a character the set `id`, 0 for none. The channels the previous set wrote go
-  /// back to rest. False for an id that is not alive.
+  /// back to rest (a pose write: the serial moves). False for an id that is not alive.
   bool SetExpressions(uint32_t dense, uint32_t id);
 
  private:
