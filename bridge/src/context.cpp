@@ -12,7 +12,8 @@ enl_context::enl_context(const enl_context_desc& desc, uint32_t max_characters)
       logger(desc.logger),
       max_rigs(desc.max_rigs),
       rigs(enliven::bridge::HookAllocator<RigSlot>(&hooks)),
-      characters(&hooks, max_characters) {
+      characters(&hooks, max_characters),
+      maps(enliven::bridge::HookAllocator<MapSlot>(&hooks)) {
   rigs.reserve(max_rigs);
 }
 
@@ -38,6 +39,34 @@ uint32_t enl_context::AddRig(std::shared_ptr<const enliven::bridge::RigEntry> ri
 void enl_context::RemoveRig(enl_rig rig) {
   RigSlot& s = rigs[(rig.id & kRigSlotMask) - 1];
   s.rig.reset();
+  s.generation = (s.generation + 1) & 0xFFFFu;
+}
+
+// Channel-map ids as rig ids: (generation << 16) | (slot + 1).
+const enliven::bridge::ChannelMap* enl_context::FindMap(enl_channel_map map) const {
+  const uint32_t slot_plus_one = map.id & kRigSlotMask;
+  if (slot_plus_one == 0 || slot_plus_one > maps.size()) return nullptr;
+  const MapSlot& s = maps[slot_plus_one - 1];
+  if (!s.alive || s.generation != (map.id >> kRigSlotBits)) return nullptr;
+  return &s.map;
+}
+
+uint32_t enl_context::AddMap(enliven::bridge::ChannelMap map) {
+  uint32_t slot = 0;
+  while (slot < maps.size() && maps[slot].alive) ++slot;
+  if (slot == maps.size()) {
+    if (maps.size() >= kMaxChannelMaps) return 0;
+    maps.push_back(MapSlot{0, false, enliven::bridge::ChannelMap(&hooks)});
+  }
+  maps[slot].map = std::move(map);
+  maps[slot].alive = true;
+  return (maps[slot].generation << kRigSlotBits) | (slot + 1);
+}
+
+void enl_context::RemoveMap(enl_channel_map map) {
+  MapSlot& s = maps[(map.id & kRigSlotMask) - 1];
+  s.map = enliven::bridge::ChannelMap(&hooks);  // frees the tables now, not at the next create
+  s.alive = false;
   s.generation = (s.generation + 1) & 0xFFFFu;
 }
 

@@ -6,11 +6,13 @@
 #include <memory>
 #include <vector>
 
+#include "channel_map.h"
 #include "character_pool.h"
 #include "enliven/enliven.h"
 #include "hook_allocator.h"
 
-/// The C API's context: allocator and logger hooks, the rig table, the characters.
+/// The C API's context: allocator and logger hooks, the rig and channel-map tables, the
+/// characters.
 struct enl_context {
   enliven::bridge::Hooks hooks;
   enl_logger logger{};
@@ -23,6 +25,15 @@ struct enl_context {
   std::vector<RigSlot, enliven::bridge::HookAllocator<RigSlot>> rigs;
   enliven::bridge::CharacterPool characters;
 
+  /// Channel maps alive at once (enl_channel_map_create). [Limit: 1024]
+  static constexpr uint32_t kMaxChannelMaps = 1024;
+  struct MapSlot {
+    uint32_t generation = 0;
+    bool alive = false;
+    enliven::bridge::ChannelMap map;
+  };
+  std::vector<MapSlot, enliven::bridge::HookAllocator<MapSlot>> maps;
+
   enl_context(const enl_context_desc& desc, uint32_t max_characters);
 
   /// The rig behind a handle, or null.
@@ -30,6 +41,14 @@ struct enl_context {
   /// Stores a rig; returns its handle id, 0 when the table is full.
   uint32_t AddRig(std::shared_ptr<const enliven::bridge::RigEntry> rig);
   void RemoveRig(enl_rig rig);
+
+  /// The map behind a handle, or null. Its rig may be gone: FindRig(map->rig) says.
+  const enliven::bridge::ChannelMap* FindMap(enl_channel_map map) const;
+  /// Stores a map; returns its handle id, 0 when kMaxChannelMaps are alive. May throw
+  /// bad_alloc (nothing is stored then).
+  uint32_t AddMap(enliven::bridge::ChannelMap map);
+  /// Frees a live map's tables; its handle goes stale.
+  void RemoveMap(enl_channel_map map);
 
   void Log(enl_log_level level, const char* message) const;
 };

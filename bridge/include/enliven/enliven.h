@@ -20,11 +20,12 @@
  *   character faces +Z; "left" is the character's own left).
  * - Thread safety: a context is not locked. Calls on one context must not overlap, with
  *   two exceptions: enl_context_update_range() on disjoint ranges may run on several
- *   threads at once, and the read-only queries (enl_character_get_*, *_count, *_name) may
- *   run on any threads while no call that changes the context runs. Different contexts
- *   are independent. enl_last_error() is per thread.
- * - Handles (enl_rig, enl_character) carry a generation: a handle used after its destroy
- *   is refused with ENL_ERROR_INVALID_HANDLE, never a crash. The zero handle is invalid.
+ *   threads at once, and the read-only queries (enl_character_get_*, *_count, *_name,
+ *   enl_read_poses) may run on any threads while no call that changes the context runs.
+ *   Different contexts are independent. enl_last_error() is per thread.
+ * - Handles (enl_rig, enl_character, enl_channel_map, ...) carry a generation: a handle
+ *   used after its destroy is refused with ENL_ERROR_INVALID_HANDLE, never a crash. The
+ *   zero handle is invalid.
  */
 
 #include <stddef.h>
@@ -888,6 +889,131 @@ ENL_API enl_result enl_expressions_destroy(enl_context* context, enl_expressions
  * after the controllers. Several characters may share one set. */
 ENL_API enl_result enl_character_set_expressions(enl_context* context, enl_character character,
                                                  enl_expressions expressions);
+
+/* ---- Bulk I/O for engines --------------------------------------------------------- */
+
+/* An engine with many characters can talk to Enliven in three calls a frame: one
+ * enl_set_character_inputs() with what its AI decided for all of them, one update, and one
+ * enl_read_poses() that copies every character's weights and bones straight into the
+ * engine's own arrays, in the engine's own morph and bone order (a channel map, made once
+ * per rig), skipping the characters whose pose has not changed since the engine last read
+ * it. docs/c_api.md has such a frame. */
+
+/** A channel map handle, valid within the context that made it. */
+typedef struct enl_channel_map {
+  uint32_t id;
+} enl_channel_map;
+
+/** An engine's index table for one rig: per engine slot, which of the rig's channels goes
+ * there. */
+typedef struct enl_channel_map_desc {
+  enl_rig rig;            /**< Required. */
+  const int32_t* morphs;  /**< Per engine morph slot: the rig's morph index
+                               (enl_character_get_morph_name numbering), or -1: the slot is
+                               left untouched. May be NULL when morph_count is 0. */
+  uint32_t morph_count;   /**< [Limit: 0..65536] */
+  const int32_t* bones;   /**< Per engine bone slot: the rig's bone index (enl_rig_get_bone
+                               numbering), or -1: untouched. A rig bone that Enliven does not
+                               drive reads as rest: the identity offset, and its rest
+                               transform in LOCAL. May be NULL when bone_count is 0. */
+  uint32_t bone_count;    /**< [Limit: 0..65536] */
+} enl_channel_map_desc;
+
+/** Makes a channel map: the table is checked and resolved once, so that a read is a copy
+ * with no search. The desc's arrays are copied (the caller keeps them); the map's memory
+ * comes from the context's allocator hooks. The map names its rig by handle: after
+ * enl_rig_destroy() of that handle, enl_read_poses() refuses the map (even while characters
+ * keep the rig alive); destroy the map then. At most 1024 maps per context are alive at once.
+ * Not thread safe with other calls on the context.
+ * @param out_map receives the map; the caller destroys it (or the context does).
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (NULL, an index neither -1 nor below the rig's
+ *   morph or bone count, a count over 65536: the message names the entry),
+ *   ENL_ERROR_INVALID_HANDLE (rig), ENL_ERROR_CAPACITY (1024 maps), ENL_ERROR_OUT_OF_MEMORY. */
+ENL_API enl_result enl_channel_map_create(enl_context* context,
+                                          const enl_channel_map_desc* desc,
+                                          enl_channel_map* out_map);
+
+/** Destroys a map and frees its tables; its rig may already be destroyed.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT, ENL_ERROR_INVALID_HANDLE. */
+ENL_API enl_result enl_channel_map_destroy(enl_context* context, enl_channel_map map);
+
+/** One bulk read (enl_read_poses): row k of each array holds characters[k], and starts k *
+ * its stride floats after the array's start; entries of a row past what the map fills
+ * (padding) are never written. An array left NULL is not written. */
+typedef struct enl_pose_read {
+  const enl_character* characters; /**< `count` characters, every one on the map's rig (the
+                                        rig whose handle made the map). Repeats are allowed. */
+  uint32_t count;
+  enl_channel_map map;
+  int32_t space;                /**< ENL_BONE_SPACE_LOCAL or ENL_BONE_SPACE_OFFSET. */
+  float* weights;               /**< One weight in [0, 1] per map morph slot, or NULL. */
+  uint32_t weight_stride;       /**< [Limit: >= the map's morph_count] */
+  float* rotations;             /**< 4 floats per map bone slot: a parent-space unit
+                                     quaternion x, y, z, w; or NULL. */
+  uint32_t rotation_stride;     /**< [Limit: >= 4 * the map's bone_count] */
+  float* translations;          /**< 3 floats per bone slot: metres, parent space; or NULL. */
+  uint32_t translation_stride;  /**< [Limit: >= 3 * bone_count] */
+  float* scales;                /**< 3 floats per bone slot; or NULL. */
+  uint32_t scale_stride;        /**< [Limit: >= 3 * bone_count] */
+  /** NULL, or `count` serials, in and out: per character the pose serial the caller saw at
+   * its last read of it (0: never read). A character whose serial is unchanged is skipped
+   * and its rows are left as they are; the others are written and their serial stored.
+   * A pose serial changes whenever the pose does: every update that writes it (all but
+   * ENL_LOD_OFF_SCREEN) and the calls that change it between updates (enl_character_set_lod,
+   * enl_character_set_expressions, enl_expressions_destroy). It is never 0. Keep one array
+   * per set of rows you fill, and set an entry to 0 when another character takes its row. */
+  uint32_t* serials;
+  uint8_t* dirty;               /**< NULL, or `count` flags out: 1 written, 0 skipped. */
+} enl_pose_read;
+
+/** Copies many characters' poses at once through a channel map, into the caller's arrays
+ * in the engine's slot order. The values are those of enl_character_get_morph_weights() and
+ * enl_character_get_bone_poses() bit for bit; map slots of -1 are untouched. Everything is
+ * checked before anything is written: on failure no row, serial or dirty flag changes. A
+ * read-only query (thread safe like the others); never allocates.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (NULL read or characters with count > 0, an
+ *   unknown space, a character on another rig than the map's), ENL_ERROR_INVALID_HANDLE (the
+ *   map, or its rig, destroyed; a character not alive: the message names its index),
+ *   ENL_ERROR_BUFFER_TOO_SMALL (a stride below its row). */
+ENL_API enl_result enl_read_poses(const enl_context* context, const enl_pose_read* read);
+
+/* Bits of enl_character_input.flags: which of its fields a bulk set applies. */
+#define ENL_INPUT_STATE_BIT(s) (1u << (s)) /**< state[s], s an enl_state. */
+#define ENL_INPUT_STATES 0x1Fu             /**< All five states. */
+#define ENL_INPUT_EMOTIONS (1u << 5)       /**< All eight emotion[] intensities. */
+#define ENL_INPUT_TARGET (1u << 6)         /**< target[] as the attention target. */
+#define ENL_INPUT_CLEAR_TARGET (1u << 7)   /**< Clears the attention target. Not with TARGET. */
+#define ENL_INPUT_CONVERSATION (1u << 8)   /**< conversation_mode. */
+#define ENL_INPUT_LOD (1u << 9)            /**< lod. */
+
+/** What the AI decided for one character this frame. Fields whose flag is not set are
+ * ignored (their values need not be valid). */
+typedef struct enl_character_input {
+  enl_character character;
+  uint32_t flags;                   /**< ENL_INPUT_* bits; unknown bits are refused. */
+  float state[5];                   /**< Targets by enl_state, as enl_character_set_state:
+                                         fatigue, pain [Limit: 0..1]; pleasure, arousal,
+                                         dominance [Limit: -1..1]. */
+  float emotion[ENL_EMOTION_COUNT]; /**< Intensities by enl_emotion, as
+                                         enl_character_set_emotion. [Limit: 0..1] */
+  float target[3];                  /**< World-space attention target, metres, as
+                                         enl_character_set_attention_target. [finite] */
+  int32_t conversation_mode;        /**< An enl_conversation_mode. */
+  int32_t lod;                      /**< An enl_lod, as enl_character_set_lod. */
+} enl_character_input;
+
+/** Sets what the AI decided for many characters in one call: each entry applies the fields
+ * its flags name, as the single calls would (enl_character_set_state, _set_emotion for all
+ * eight, _set_attention_target or _clear_attention_target, _set_conversation_mode,
+ * _set_lod), with their limits. Every entry is checked before any is applied: on failure
+ * nothing changes and enl_last_error() names the entry and field (e.g.
+ * "inputs[3].state[1] (pain) 2 is not in [0, 1]"). Then the entries apply in order (a
+ * character listed twice keeps what its last entry set). Never allocates.
+ * @param inputs `count` entries; may be NULL when count is 0.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (NULL, unknown flag bits, TARGET with
+ *   CLEAR_TARGET, a value out of its limits), ENL_ERROR_INVALID_HANDLE (a character). */
+ENL_API enl_result enl_set_character_inputs(enl_context* context,
+                                            const enl_character_input* inputs, uint32_t count);
 
 /* ---- Recording and baking --------------------------------------------------------- */
 
