@@ -163,6 +163,33 @@ TEST(CApi, AllocatorHooksSeeEveryAllocationAndNoneInUpdate) {
   ASSERT_EQ(enl_rig_get_counts(ctx, rig, &morphs, &bones), ENL_OK);
   std::vector<float> w(morphs);
   std::vector<enl_bone_pose> poses(bones);
+  // The bulk calls: a channel map over the whole rig (made here: creating it allocates),
+  // a read of every character into rows, a set of every input.
+  std::vector<int32_t> all_morphs(morphs), all_bones(bones);
+  for (uint32_t k = 0; k < morphs; ++k) all_morphs[k] = static_cast<int32_t>(k);
+  for (uint32_t k = 0; k < bones; ++k) all_bones[k] = static_cast<int32_t>(k);
+  const enl_channel_map_desc map_desc{rig, all_morphs.data(), morphs, all_bones.data(), bones};
+  enl_channel_map map{};
+  ASSERT_EQ(enl_channel_map_create(ctx, &map_desc, &map), ENL_OK) << enl_last_error();
+  std::vector<float> rows_w(chars.size() * morphs), rows_r(chars.size() * 4 * bones),
+      rows_t(chars.size() * 3 * bones), rows_s(chars.size() * 3 * bones);
+  std::vector<uint32_t> serials(chars.size(), 0);
+  std::vector<uint8_t> dirty(chars.size());
+  const enl_pose_read read{chars.data(),   static_cast<uint32_t>(chars.size()),
+                           map,            ENL_BONE_SPACE_LOCAL,
+                           rows_w.data(),  morphs,
+                           rows_r.data(),  4 * bones,
+                           rows_t.data(),  3 * bones,
+                           rows_s.data(),  3 * bones,
+                           serials.data(), dirty.data()};
+  std::vector<enl_character_input> inputs(chars.size());
+  for (size_t k = 0; k < chars.size(); ++k) {
+    inputs[k].character = chars[k];
+    inputs[k].flags = ENL_INPUT_STATES | ENL_INPUT_EMOTIONS | ENL_INPUT_TARGET |
+                      ENL_INPUT_CONVERSATION | ENL_INPUT_LOD;
+    inputs[k].target[1] = 1.6f;
+    inputs[k].target[2] = 1.0f;
+  }
   enl_rig_info info{};
   enl_binding_entry entry{};
   enl_affect affect{}, targets{};
@@ -205,11 +232,14 @@ TEST(CApi, AllocatorHooksSeeEveryAllocationAndNoneInUpdate) {
     ASSERT_EQ(enl_rig_get_info(ctx, rig, &info), ENL_OK);
     ASSERT_EQ(enl_rig_get_binding_entry(ctx, rig, 0, &entry), ENL_OK);
     ASSERT_EQ(enl_rig_get_binding_report(ctx, rig, &text), ENL_OK);
+    ASSERT_EQ(enl_read_poses(ctx, &read), ENL_OK);
+    ASSERT_EQ(enl_set_character_inputs(ctx, inputs.data(), static_cast<uint32_t>(inputs.size())),
+              ENL_OK);
   }
   EXPECT_EQ(heap.count(), 0u) << "operator new ran during updates or queries";
   EXPECT_EQ(counts.total, hooks_before) << "the hooks were called during updates or queries";
   ASSERT_EQ(enl_expressions_destroy(ctx, set), ENL_OK);
-  enl_context_destroy(ctx);
+  enl_context_destroy(ctx);  // with the channel map: the context frees it
   EXPECT_EQ(counts.live, 0);  // everything given back
 }
 
@@ -265,6 +295,40 @@ TEST(CApiFailure, CharactersSurviveEveryAllocationFailure) {
                 },
                 [&] { h.Check(); }),
             0);
+}
+
+TEST(CApiFailure, ChannelMapsSurviveEveryAllocationFailure) {
+  Harness h;
+  uint32_t morphs = 0, bones = 0;
+  ASSERT_EQ(enl_rig_get_counts(h.context(), h.rig(), &morphs, &bones), ENL_OK);
+  const std::vector<int32_t> m(morphs, 0), b(bones, 1);
+  const enl_channel_map_desc desc{h.rig(), m.data(), morphs, b.data(), bones};
+  // Three maps: the table grows, then a destroyed slot is taken again.
+  std::vector<enl_channel_map> made;
+  for (int k = 0; k < 3; ++k)
+    EXPECT_GT(SweepFailures(
+                  Inject::kHooks, "enl_channel_map_create",
+                  [&] {
+                    enl_channel_map map{};
+                    const enl_result r = enl_channel_map_create(h.context(), &desc, &map);
+                    if (r == ENL_OK) made.push_back(map);
+                    return r;
+                  },
+                  [&] { h.Check(); }),
+              0);
+  ASSERT_EQ(made.size(), 3u);
+  ASSERT_EQ(enl_channel_map_destroy(h.context(), made[1]), ENL_OK);
+  EXPECT_GT(SweepFailures(
+                Inject::kHooks, "enl_channel_map_create (reused slot)",
+                [&] {
+                  enl_channel_map map{};
+                  const enl_result r = enl_channel_map_create(h.context(), &desc, &map);
+                  if (r == ENL_OK) made[1] = map;
+                  return r;
+                },
+                [&] { h.Check(); }),
+            0);
+  for (enl_channel_map map : made) EXPECT_EQ(enl_channel_map_destroy(h.context(), map), ENL_OK);
 }
 
 TEST(CApiFailure, FileRigsAndMappingsSurviveEveryAllocationFailure) {
