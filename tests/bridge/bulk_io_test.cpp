@@ -527,6 +527,23 @@ TEST_F(BulkIo, SerialsSkipThePosesThatDidNotChange) {
   EXPECT_EQ(Mismatches(rows, chars, table, ENL_BONE_SPACE_LOCAL, &first), 0) << first;
 }
 
+// A caller starts its serials at 0 ("never read"): a character that was never updated
+// must still be read once, and a new character that takes a row (its serial reset to 0).
+TEST_F(BulkIo, ANewCharacterIsReadTheFirstTime) {
+  const std::vector<enl_character> fresh = {f.CreateOn(rig, 55)};
+  Rows rows(1, table);
+  std::vector<uint32_t> serials(1, 0);
+  std::vector<uint8_t> dirty(1, 7);
+  enl_pose_read read = rows.Read(fresh, map, ENL_BONE_SPACE_OFFSET);
+  read.serials = serials.data();
+  read.dirty = dirty.data();
+  ASSERT_EQ(enl_read_poses(ctx, &read), ENL_OK) << enl_last_error();
+  EXPECT_EQ(dirty[0], 1);
+  EXPECT_NE(serials[0], 0u);
+  std::string first;
+  EXPECT_EQ(Mismatches(rows, fresh, table, ENL_BONE_SPACE_OFFSET, &first), 0) << first;
+}
+
 // A call that changes a pose between updates moves its serial, so that a reader that
 // skips by serial never misses the change; one that does not change it leaves it.
 TEST_F(BulkIo, PoseChangesBetweenUpdatesMoveTheSerial) {
