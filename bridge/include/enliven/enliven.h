@@ -96,12 +96,13 @@ ENL_API const char* enl_last_error(void);
 /* ---- Allocation and logging hooks ------------------------------------------------- */
 
 /** Memory hooks for the context's per-character memory: the context, its rig table, the
- * character arrays, pose buffers and each rig's outer record. The global heap holds the
- * rest: what a rig holds inside (skeleton, names, mesh, binding report, the glTF importer),
- * profiles and expression sets (their compilers, compiled tables, evaluators and the
- * context's tables of them) and recorders (docs/c_api.md lists them). Enliven allocates only
- * in create/destroy/load/record calls, never in updates or queries. `alloc` returns memory
- * aligned to at least 16 bytes, or NULL. */
+ * character arrays, pose buffers, each rig's outer record and the channel maps (their table
+ * and slots). The global heap holds the rest: what a rig holds inside (skeleton, names,
+ * mesh, binding report, the glTF importer), profiles and expression sets (their compilers,
+ * compiled tables, evaluators and the context's tables of them) and recorders
+ * (docs/c_api.md lists them). Enliven allocates only in create/destroy/load/record calls,
+ * never in updates or queries. `alloc` returns memory aligned to at least 16 bytes, or
+ * NULL. */
 typedef struct enl_allocator {
   void* (*alloc)(size_t size, void* user_data);
   void (*free)(void* ptr, void* user_data);
