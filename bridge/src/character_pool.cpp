@@ -153,7 +153,7 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   noise_out_.push_back(animation::IdleNoiseOutput{});
   time_.push_back(0.0);
   expression_set_.push_back(0);
-  pose_serial_.push_back(0);
+  pose_serial_.push_back(1);  // never 0 (pose_serial)
   face_stale_.push_back(1);
   lod_.push_back(static_cast<uint8_t>(Lod::kFull));
   pose_.push_back(std::move(pose));
@@ -337,7 +337,7 @@ void CharacterPool::RunFaceStage(uint32_t first, uint32_t count, float dt) {
     const bool shared = expression_set_[i] != 0 || !pose_[i].rig->retarget.empty();
     WriteFace(i, changed || face_stale_[i] || shared);
     face_stale_[i] = 0;
-    ++pose_serial_[i];
+    TouchPose(i);
   }
 }
 
@@ -585,6 +585,7 @@ bool CharacterPool::SetExpressions(uint32_t dense, uint32_t id) {
   if (old != 0 && old != slot_plus_one) {
     ResetOutputs(pose_[dense], *expression_sets_[old - 1].set);
     face_stale_[dense] = 1;
+    TouchPose(dense);
   }
   expression_set_[dense] = slot_plus_one;
   return true;
