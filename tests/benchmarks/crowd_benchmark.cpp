@@ -5,6 +5,7 @@
 // plain `new` in an update shows too) and bytes of state per character.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <atomic>
 #include <barrier>
 #include <cstdlib>
@@ -64,13 +65,13 @@ struct Crowd {
   CountingHeap heap;
   enl_context* ctx = nullptr;
   std::vector<enl_character> chars;
+  enl_rig rig{};
   int64_t bytes_per_character = 0;
   explicit Crowd(uint32_t n, int32_t lod = ENL_LOD_FULL) {
     enl_context_desc desc{};
     desc.max_characters = n;
     desc.allocator = {&CountingHeap::Alloc, &CountingHeap::Free, &heap};
     enl_context_create(&desc, &ctx);
-    enl_rig rig{};
     enl_rig_create_builtin(ctx, &rig);
     const int64_t before = heap.live;
     for (uint32_t i = 0; i < n; ++i) {
@@ -142,6 +143,72 @@ void BM_Stage(benchmark::State& state) {
   SetTimePerCharacter(state, kN);
 }
 BENCHMARK(BM_Stage)->DenseRange(0, enliven::bridge::CharacterPool::kStageCount - 1);
+
+// The frame plus reading every character's 52 weights and its driven bones' rotations in
+// one enl_read_poses call through a channel map (the engine's order: here the rig's own),
+// as an engine's render thread would. Compare BM_UpdateAndReadWeights (one call per
+// character, weights only).
+void BM_UpdateAndReadPoses(benchmark::State& state) {
+  constexpr uint32_t kN = 10000;
+  Crowd crowd(kN);
+  uint32_t morphs = 0, driven = 0;
+  enl_character_get_morph_count(crowd.ctx, crowd.chars[0], &morphs);
+  enl_character_get_bone_count(crowd.ctx, crowd.chars[0], &driven);
+  std::vector<int32_t> morph_slots(morphs), bone_slots(driven);
+  std::vector<enl_bone_pose> poses(driven);
+  enl_character_get_bone_poses(crowd.ctx, crowd.chars[0], ENL_BONE_SPACE_OFFSET, poses.data(), driven);
+  for (uint32_t k = 0; k < morphs; ++k) morph_slots[k] = static_cast<int32_t>(k);
+  for (uint32_t k = 0; k < driven; ++k) bone_slots[k] = static_cast<int32_t>(poses[k].bone_index);
+  enl_channel_map_desc md{};
+  md.rig = crowd.rig;
+  md.morphs = morph_slots.data();
+  md.morph_count = morphs;
+  md.bones = bone_slots.data();
+  md.bone_count = driven;
+  enl_channel_map map{};
+  if (enl_channel_map_create(crowd.ctx, &md, &map) != ENL_OK) {
+    state.SkipWithError(enl_last_error());
+    return;
+  }
+  std::vector<float> weights(static_cast<size_t>(kN) * morphs);
+  std::vector<float> rotations(static_cast<size_t>(kN) * 4 * driven);
+  std::vector<uint32_t> serials(kN, 0);
+  enl_pose_read read{};
+  read.characters = crowd.chars.data();
+  read.count = kN;
+  read.map = map;
+  read.space = ENL_BONE_SPACE_OFFSET;
+  read.weights = weights.data();
+  read.weight_stride = morphs;
+  read.rotations = rotations.data();
+  read.rotation_stride = 4 * driven;
+  read.serials = serials.data();
+  // Arg 1: each slice of 256 read right after its enl_context_update_range, while its
+  // pose is still in cache (as one job of a job system would).
+  const bool sliced = state.range(0) != 0;
+  constexpr uint32_t kSlice = 256;
+  for (auto _ : state) {
+    if (!sliced) {
+      enl_context_update(crowd.ctx, 1.0f / 60.0f);
+      enl_read_poses(crowd.ctx, &read);
+    } else {
+      for (uint32_t first = 0; first < kN; first += kSlice) {
+        const uint32_t n = std::min(kSlice, kN - first);
+        enl_context_update_range(crowd.ctx, first, n, 1.0f / 60.0f);
+        enl_pose_read part = read;
+        part.characters += first;  // dense order is creation order here
+        part.count = n;
+        part.weights += static_cast<size_t>(first) * morphs;
+        part.rotations += static_cast<size_t>(first) * 4 * driven;
+        part.serials += first;
+        enl_read_poses(crowd.ctx, &part);
+      }
+    }
+    benchmark::ClobberMemory();
+  }
+  SetTimePerCharacter(state, kN);
+}
+BENCHMARK(BM_UpdateAndReadPoses)->Arg(0)->Arg(1);
 
 // The frame split over `threads` threads with enl_context_update_range (the calling
 // thread takes the first range), as an engine's job system would; wall time.
