@@ -3,13 +3,18 @@
 // C API call sequences: the input is decoded into calls (create/destroy characters, AI
 // state, emotions, targets, facing, world transforms, gaze and affect descs, blinks and
 // winks, grip, breathing, idle noise, profiles and overrides, expressions, input bones,
-// updates, and pose reads with buffers too small), with floats that are often NaN, inf,
-// huge or tiny, and handles that are stale or made up. Whatever the calls, nothing may
-// crash, and every pose read back must keep the header's promises (weights in [0, 1],
-// unit rotations, finite transforms): a violation aborts.
-// One context with the built-in rig for all inputs (the rig takes ~0.3 s to build); each
-// input destroys what it made and restores the context-wide descs, and every character is
-// given an explicit seed, so that no input changes the next one's outcome.
+// updates, pose reads with buffers too small, and the bulk calls: channel maps with random
+// indices, bulk reads with random strides into the tightest buffers, bulk sets of random
+// floats and flags), with floats that are often NaN, inf, huge or tiny, and handles that are
+// stale or made up. Whatever the calls, nothing may crash, and every pose read back must keep
+// the header's promises (weights in [0, 1], unit rotations, finite transforms; a bulk read
+// equal to the per-character reads bit for bit, nothing written past a row or on failure; a
+// bulk set applied whole or not at all): a violation aborts.
+// One context with two built-in rigs for all inputs (the first takes ~0.3 s to build; a
+// map of one refuses the other's characters); an input may add a rig of its own for a map
+// and destroy the rig's handle at once (the map must then be refused). Each input destroys
+// what it made and restores the context-wide descs, and every character is given an
+// explicit seed, so that no input changes the next one's outcome.
 
 #include <cmath>
 #include <cstddef>
@@ -26,7 +31,9 @@ using enliven::fuzz::Violation;
 
 enl_context* g_context = nullptr;
 enl_rig g_rig{};
+enl_rig g_other_rig{};  // a second rig: characters on it are refused by g_rig's maps
 enl_expressions g_expressions{};
+std::vector<enl_rig_bone> g_bones;  // g_rig's bones, for checking bulk reads
 
 constexpr const char* kProfiles[] = {
     R"({"enliven_profile": 1})",
@@ -73,9 +80,25 @@ class Reader {
   size_t pos_ = 0;
 };
 
+/// A channel map made by the input, with the table it was given.
+struct MadeMap {
+  enl_channel_map map{};
+  enl_rig rig{};
+  bool rig_destroyed = false;  // its rig handle is gone: every read must refuse the map
+  std::vector<int32_t> morphs, bones;
+};
+
 struct State {
   std::vector<enl_character> made;  // alive or destroyed: stale handles are wanted
   std::vector<enl_profile> profiles;
+  std::vector<MadeMap> maps;     // alive or destroyed
+  std::vector<enl_rig> made_on;  // the rig of each of `made`
+  /// The rig a character was made on; the zero handle for a made-up one.
+  enl_rig RigOf(enl_character c) const {
+    for (size_t k = 0; k < made.size(); ++k)
+      if (made[k].id == c.id) return made_on[k];
+    return enl_rig{};
+  }
   enl_character Pick(Reader& r) const {
     const uint8_t k = r.U8();
     if (made.empty() || k == 255) return enl_character{r.U32()};
@@ -140,17 +163,337 @@ void ReadPoseTiny(Reader& r, enl_character c) {
   if (p[buse].bone_index != 0xdeadbeef) Violation("bone read wrote past its capacity", 0);
 }
 
+// ---- Bulk calls ----------------------------------------------------------------------
+
+constexpr float kGuard = -7.0f;  // every float of the caller's arrays before a bulk read
+
+bool SameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// A rig index: mostly -1 .. 62 (in range, or past the built-in rig's 52 morphs and its
+// bones), sometimes any value.
+int32_t FuzzIndex(Reader& r) {
+  const uint8_t t = r.U8();
+  if (t < 220) return static_cast<int32_t>(t % 64) - 1;
+  return static_cast<int32_t>(r.U32());
+}
+
+void MakeOrDestroyMap(Reader& r, State& s) {
+  const uint8_t how = r.U8();
+  if ((how & 3) == 3 && !s.maps.empty()) {  // destroy one (again, if it is already)
+    enl_channel_map_destroy(g_context, s.maps[r.U8() % s.maps.size()].map);
+    return;
+  }
+  if (s.maps.size() >= 8) return;
+  // Sometimes on a rig of its own, with a character on it, whose handle is then destroyed
+  // (the character keeps the rig alive; the map must be refused from then on).
+  enl_rig own{};
+  if ((how & 0x1C) == 0x1C && s.made.size() < 16) {
+    if (enl_rig_create_builtin(g_context, &own) != ENL_OK) std::abort();
+    enl_character_desc cd{};
+    cd.rig = own;
+    cd.seed = 3;
+    enl_character c{};
+    if (enl_character_create(g_context, &cd, &c) == ENL_OK) {
+      s.made.push_back(c);
+      s.made_on.push_back(own);
+    }
+  }
+  MadeMap m;
+  m.morphs.resize(r.U8() % 70);
+  m.bones.resize(r.U8() % 70);
+  for (int32_t& i : m.morphs) i = FuzzIndex(r);
+  for (int32_t& i : m.bones) i = FuzzIndex(r);
+  enl_channel_map_desc d{};
+  d.rig = own.id ? own : (how & 4) ? ((how & 8) ? g_other_rig : enl_rig{r.U32()}) : g_rig;
+  d.morphs = m.morphs.empty() ? nullptr : m.morphs.data();
+  d.morph_count = static_cast<uint32_t>(m.morphs.size());
+  d.bones = m.bones.empty() ? nullptr : m.bones.data();
+  d.bone_count = static_cast<uint32_t>(m.bones.size());
+  if ((how & 16) && !own.id) {  // a count without its array (refused unless 0), maybe too many
+    d.morphs = nullptr;
+    d.morph_count = (r.U8() & 1) ? 0 : r.U32() % 70000;
+    m.morphs.clear();
+  }
+  const bool null_desc = (how & 0xE0) == 0xE0;
+  enl_channel_map out{0x5EEDu};
+  const enl_result result = enl_channel_map_create(g_context, null_desc ? nullptr : &d, &out);
+  if (own.id && enl_rig_destroy(g_context, own) != ENL_OK) std::abort();
+  if (result != ENL_OK) {
+    if (out.id != 0x5EEDu) Violation("a refused map create wrote its handle", out.id);
+    return;
+  }
+  m.rig_destroyed = own.id != 0;
+  if (null_desc) Violation("a map create without a desc succeeded", 0);
+  if (d.rig.id != g_rig.id && d.rig.id != g_other_rig.id && !own.id)
+    Violation("a map create on a rig that is not alive succeeded", d.rig.id);
+  if (d.morph_count > 0 && !d.morphs) Violation("a map create took a count without its array", 0);
+  // Both rigs are the built-in one: the same morphs and bones.
+  for (int32_t i : m.morphs)
+    if (i < -1 || i >= 52) Violation("a map create accepted a morph index", i);
+  for (int32_t i : m.bones)
+    if (i < -1 || i >= static_cast<int32_t>(g_bones.size()))
+      Violation("a map create accepted a bone index", i);
+  m.map = out;
+  m.rig = d.rig;
+  s.maps.push_back(std::move(m));
+}
+
+// A stride for a row of `row` floats: exact, padded, one short, or small and random.
+uint32_t FuzzStride(Reader& r, uint32_t row) {
+  switch (r.U8() % 4) {
+    case 0: return row;
+    case 1: return row + 1 + r.U8() % 4;
+    case 2: return row > 0 ? row - 1 : 0;
+    default: return r.U8() % 8;
+  }
+}
+
+// What the per-character reads say float j of a bulk row of array `a` (0 weights, 1
+// rotations, 2 translations, 3 scales) must hold for character c through map `m`.
+float Expected(const MadeMap& m, int a, uint32_t j, int32_t space, const std::vector<float>& w,
+               const std::vector<enl_bone_pose>& poses) {
+  if (a == 0) {
+    const int32_t morph = m.morphs[j];
+    return morph < 0 ? kGuard : w[static_cast<size_t>(morph)];
+  }
+  const uint32_t per = a == 1 ? 4 : 3;
+  const int32_t b = m.bones[j / per];
+  if (b < 0) return kGuard;
+  const enl_rig_bone& bone = g_bones[static_cast<size_t>(b)];
+  if (bone.driven_index >= 0) {
+    const enl_bone_pose& p = poses[static_cast<size_t>(bone.driven_index)];
+    return (a == 1 ? p.rotation : a == 2 ? p.translation : p.scale)[j % per];
+  }
+  if (space == ENL_BONE_SPACE_LOCAL)  // rest
+    return (a == 1 ? bone.rotation : a == 2 ? bone.translation : bone.scale)[j % per];
+  static const float kIdentity[3][4] = {{0, 0, 0, 1}, {0, 0, 0, 0}, {1, 1, 1, 0}};
+  return kIdentity[a - 1][j % per];
+}
+
+void BulkRead(Reader& r, State& s) {
+  // The map: one made by this input (maybe destroyed since, maybe of the other rig), or a
+  // made-up handle (which, if it names a map made here, is that map).
+  enl_channel_map map{r.U32()};
+  if (!s.maps.empty() && (r.U8() & 7)) map = s.maps[r.U8() % s.maps.size()].map;
+  const MadeMap* made = nullptr;
+  for (const MadeMap& m : s.maps)
+    if (m.map.id == map.id) made = &m;
+  const uint32_t morph_slots = made ? static_cast<uint32_t>(made->morphs.size()) : r.U8() % 4;
+  const uint32_t bone_slots = made ? static_cast<uint32_t>(made->bones.size()) : r.U8() % 4;
+  std::vector<enl_character> list(r.U8() % 5);
+  for (auto& c : list) c = s.Pick(r);
+  const auto count = static_cast<uint32_t>(list.size());
+  const int32_t space = static_cast<int32_t>(r.U8() % 4) - 1;
+  const uint8_t given = r.U8();  // bits 0-3: the arrays; 4 serials; 5 dirty flags
+  const uint8_t misc = r.U8();   // 1: NULL characters; 2: read twice; 4: NULL read the 2nd time
+
+  // Each array as tight as a legal call allows, (count - 1) strides and one row, then one
+  // guard float; with a stride below its row (to be refused), count rows.
+  const uint32_t row[4] = {morph_slots, 4 * bone_slots, 3 * bone_slots, 3 * bone_slots};
+  uint32_t stride[4];
+  std::vector<float> buffer[4];
+  for (int a = 0; a < 4; ++a) {
+    stride[a] = FuzzStride(r, row[a]);
+    if (!(given & (1 << a))) continue;
+    const size_t n = count == 0            ? 0
+                     : stride[a] >= row[a] ? size_t{count - 1} * stride[a] + row[a]
+                                           : size_t{count} * row[a];
+    buffer[a].assign(n + 1, kGuard);
+  }
+  std::vector<uint32_t> serials(count);
+  for (uint32_t& v : serials) v = (r.U8() & 1) ? 0 : r.U32();
+  std::vector<uint8_t> dirty(count, 7);
+  enl_pose_read read{};
+  read.characters = (misc & 1) ? nullptr : list.data();
+  read.count = count;
+  read.map = map;
+  read.space = space;
+  float** out[4] = {&read.weights, &read.rotations, &read.translations, &read.scales};
+  uint32_t* out_stride[4] = {&read.weight_stride, &read.rotation_stride, &read.translation_stride,
+                             &read.scale_stride};
+  for (int a = 0; a < 4; ++a) {
+    *out[a] = buffer[a].empty() ? nullptr : buffer[a].data();
+    *out_stride[a] = stride[a];
+  }
+  read.serials = (given & 16) ? serials.data() : nullptr;
+  read.dirty = (given & 32) ? dirty.data() : nullptr;
+
+  for (int pass = 0; pass < ((misc & 2) ? 2 : 1); ++pass) {
+    for (auto& b : buffer) std::fill(b.begin(), b.end(), kGuard);
+    std::fill(dirty.begin(), dirty.end(), uint8_t{7});
+    const std::vector<uint32_t> serials_in = serials;
+    const bool null_read = pass == 1 && (misc & 4);
+    if (enl_read_poses(g_context, null_read ? nullptr : &read) != ENL_OK) {
+      for (const auto& b : buffer)
+        for (float v : b)
+          if (!SameBits(v, kGuard)) Violation("a refused bulk read wrote a row", v);
+      if (serials != serials_in) Violation("a refused bulk read wrote a serial", 0);
+      for (uint8_t d : dirty)
+        if (d != 7) Violation("a refused bulk read wrote a dirty flag", d);
+      return;
+    }
+    if (null_read) Violation("a bulk read without its desc succeeded", 0);
+    if (!made) Violation("a bulk read with a made-up map succeeded", map.id);
+    if (made->rig_destroyed) Violation("a bulk read took a map whose rig was destroyed", map.id);
+    if (space != ENL_BONE_SPACE_LOCAL && space != ENL_BONE_SPACE_OFFSET)
+      Violation("a bulk read accepted space", space);
+    if (count > 0 && !read.characters) Violation("a bulk read took NULL characters", count);
+    for (int a = 0; a < 4; ++a) {
+      if (buffer[a].empty()) continue;
+      if (stride[a] < row[a]) Violation("a bulk read accepted a stride below its row", a);
+      if (!SameBits(buffer[a].back(), kGuard)) Violation("a bulk read wrote past its array", a);
+    }
+    for (uint32_t k = 0; k < count; ++k) {
+      // Serials: stored for a written character, so both cases leave its current serial.
+      const bool written = !read.serials || serials_in[k] != serials[k];
+      if (read.dirty && dirty[k] != (written ? 1 : 0)) Violation("dirty flag", dirty[k]);
+      if (read.serials && serials[k] == 0) Violation("a pose serial of 0", k);
+      if (pass == 1 && read.serials && written)
+        Violation("a second bulk read with nothing changed between wrote a character", k);
+      if (s.RigOf(list[k]).id != made->rig.id)
+        Violation("a bulk read took a character on another rig than the map's", k);
+      // Row k of each array against the per-character reads of the same character.
+      std::vector<float> w(52);
+      uint32_t n = 0, bn = 0;
+      if (enl_character_get_morph_count(g_context, list[k], &n) != ENL_OK || n != 52 ||
+          enl_character_get_morph_weights(g_context, list[k], w.data(), n) != ENL_OK ||
+          enl_character_get_bone_count(g_context, list[k], &bn) != ENL_OK)
+        Violation("a bulk read took a character the single reads refuse", list[k].id);
+      std::vector<enl_bone_pose> poses(bn);
+      if (enl_character_get_bone_poses(g_context, list[k], space, poses.data(), bn) != ENL_OK)
+        Violation("bone poses refused", list[k].id);
+      for (int a = 0; a < 4; ++a) {
+        if (buffer[a].empty()) continue;
+        const float* at = buffer[a].data() + size_t{k} * stride[a];
+        const uint32_t end = k + 1 < count ? stride[a] : row[a];  // padding included
+        for (uint32_t j = 0; j < end; ++j) {
+          const float want =
+              written && j < row[a] ? Expected(*made, a, j, space, w, poses) : kGuard;
+          if (!SameBits(at[j], want)) Violation("a bulk read differs from the single reads", at[j]);
+        }
+      }
+    }
+  }
+}
+
+// The values a bulk set sets, by state then emotion, and whether a target is set.
+struct Targets {
+  float v[5 + ENL_EMOTION_COUNT] = {};
+  int32_t has_target = 0;
+  bool alive = false;
+};
+
+Targets ReadTargets(enl_character c) {
+  Targets t;
+  enl_affect a{};
+  enl_gaze_state g{};
+  t.alive = enl_character_get_affect(g_context, c, nullptr, &a) == ENL_OK &&
+            enl_character_get_gaze(g_context, c, &g) == ENL_OK;
+  const float state[5] = {a.fatigue, a.pain, a.pleasure, a.arousal, a.dominance};
+  std::memcpy(t.v, state, sizeof state);
+  std::memcpy(t.v + 5, a.emotion, sizeof a.emotion);
+  t.has_target = g.has_target;
+  return t;
+}
+
+void BulkSet(Reader& r, State& s) {
+  std::vector<enl_character_input> inputs(r.U8() % 5);
+  for (auto& in : inputs) {
+    in.character = s.Pick(r);
+    const uint8_t tag = r.U8();
+    in.flags = tag < 230 ? (uint32_t{r.U8()} | (uint32_t{r.U8()} & 3u) << 8) : r.U32();
+    if (tag < 128) {
+      // Values in their limits, so that whole calls pass (and a wrong acceptance of what
+      // only the flags make invalid, such as TARGET with CLEAR_TARGET, shows).
+      auto unit = [&r] { return static_cast<float>(r.U8()) / 255.0f; };
+      for (int st = 0; st < 5; ++st) in.state[st] = st < 2 ? unit() : 2.0f * unit() - 1.0f;
+      for (float& v : in.emotion) v = unit();
+      for (float& v : in.target) v = 4.0f * unit() - 2.0f;
+      in.conversation_mode = static_cast<int32_t>(r.U8() % 3);
+      in.lod = static_cast<int32_t>(r.U8() % 4);
+    } else {
+      for (float& v : in.state) v = r.Float();
+      for (float& v : in.emotion) v = r.Float();
+      for (float& v : in.target) v = r.Float();
+      in.conversation_mode = static_cast<int32_t>(r.U8() % 5) - 1;
+      in.lod = static_cast<int32_t>(r.U8() % 6) - 1;
+    }
+  }
+  const auto count = static_cast<uint32_t>(inputs.size());
+  // Before, and what applying every entry in order gives each listed character.
+  std::vector<Targets> before(count);
+  for (uint32_t k = 0; k < count; ++k) before[k] = ReadTargets(inputs[k].character);
+  std::vector<Targets> expected = before;
+  for (const enl_character_input& in : inputs)
+    for (uint32_t e = 0; e < count; ++e) {
+      if (inputs[e].character.id != in.character.id) continue;
+      for (int st = 0; st < 5; ++st)
+        if (in.flags & ENL_INPUT_STATE_BIT(st)) expected[e].v[st] = in.state[st];
+      if (in.flags & ENL_INPUT_EMOTIONS)
+        std::memcpy(expected[e].v + 5, in.emotion, sizeof in.emotion);
+      if (in.flags & ENL_INPUT_TARGET) expected[e].has_target = 1;
+      if (in.flags & ENL_INPUT_CLEAR_TARGET) expected[e].has_target = 0;
+    }
+  const bool null_inputs = inputs.empty() || (r.U8() == 0);
+  const enl_result result =
+      enl_set_character_inputs(g_context, null_inputs ? nullptr : inputs.data(), count);
+  if (result == ENL_OK && null_inputs && count > 0) Violation("a bulk set took NULL inputs", count);
+  // An accepted call had only valid entries (the states and emotions are checked below,
+  // from the targets they set).
+  constexpr uint32_t kKnown = ENL_INPUT_STATES | ENL_INPUT_EMOTIONS | ENL_INPUT_TARGET |
+                              ENL_INPUT_CLEAR_TARGET | ENL_INPUT_CONVERSATION | ENL_INPUT_LOD;
+  for (const enl_character_input& in : inputs) {
+    if (result != ENL_OK) break;
+    if (in.flags & ~kKnown) Violation("a bulk set accepted unknown flags", in.flags);
+    if ((in.flags & ENL_INPUT_TARGET) && (in.flags & ENL_INPUT_CLEAR_TARGET))
+      Violation("a bulk set accepted TARGET with CLEAR_TARGET", in.flags);
+    if ((in.flags & ENL_INPUT_TARGET) &&
+        !(std::isfinite(in.target[0]) && std::isfinite(in.target[1]) &&
+          std::isfinite(in.target[2])))
+      Violation("a bulk set accepted a non-finite target", 0);
+    if ((in.flags & ENL_INPUT_CONVERSATION) &&
+        (in.conversation_mode < 0 || in.conversation_mode > 2))
+      Violation("a bulk set accepted a conversation mode", in.conversation_mode);
+    if ((in.flags & ENL_INPUT_LOD) && (in.lod < 0 || in.lod > 3))
+      Violation("a bulk set accepted a level of detail", in.lod);
+  }
+  for (uint32_t k = 0; k < count; ++k) {
+    if (!before[k].alive) {
+      if (result == ENL_OK) Violation("a bulk set took a character that is not alive", k);
+      continue;
+    }
+    const Targets& want = result == ENL_OK ? expected[k] : before[k];
+    const Targets now = ReadTargets(inputs[k].character);
+    for (int f = 0; f < 5 + ENL_EMOTION_COUNT; ++f) {
+      if (!SameBits(now.v[f], want.v[f]))
+        Violation(result == ENL_OK ? "a bulk set did not apply its entries in order"
+                                   : "a refused bulk set applied an entry",
+                  now.v[f]);
+      const float lo = f >= 2 && f < 5 ? -1.0f : 0.0f;
+      if (!(now.v[f] >= lo && now.v[f] <= 1.0f)) Violation("a target outside its limits", now.v[f]);
+    }
+    if (now.has_target != want.has_target)
+      Violation(result == ENL_OK ? "a bulk set's attention target"
+                                 : "a refused bulk set moved an attention target",
+                k);
+  }
+}
+
 void Step(Reader& r, State& s) {
   enl_context* ctx = g_context;
-  switch (r.U8() % 36) {
+  switch (r.U8() % 39) {
     case 0: {
       if (s.made.size() >= 16) break;
       enl_character_desc d{};
-      d.rig = (r.U8() & 7) ? g_rig : enl_rig{r.U32()};
+      const uint8_t which = r.U8() % 8;  // mostly g_rig, a quarter the other rig, or made up
+      d.rig = which == 0 ? enl_rig{r.U32()} : which < 3 ? g_other_rig : g_rig;
       d.seed = (static_cast<uint64_t>(r.U32()) << 1) | 1;
       d.blink_rate_per_min = (r.U8() & 1) ? r.Float() : 0.0f;
       enl_character c{};
-      if (enl_character_create(ctx, &d, &c) == ENL_OK) s.made.push_back(c);
+      if (enl_character_create(ctx, &d, &c) == ENL_OK) {
+        s.made.push_back(c);
+        s.made_on.push_back(d.rig);
+      }
       break;
     }
     case 1: enl_character_destroy(ctx, s.Pick(r)); break;
@@ -357,6 +700,9 @@ void Step(Reader& r, State& s) {
       enl_character_set_expressions(ctx, c, k & 1 ? g_expressions : enl_expressions{k});
       break;
     }
+    case 36: MakeOrDestroyMap(r, s); break;
+    case 37: BulkRead(r, s); break;
+    case 38: BulkSet(r, s); break;
   }
 }
 
@@ -368,12 +714,18 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
       {"jawOpen", "breath.lung * 0.2 + grip.left", 0.0f, 0.0f, 0},
       {"head.rotY", "time * 1000", 0.0f, 0.0f, 0},
   };
+  uint32_t morphs = 0, bones = 0;
   if (enl_context_create(nullptr, &g_context) != ENL_OK ||
       enl_rig_create_builtin(g_context, &g_rig) != ENL_OK ||
-      enl_expressions_create(g_context, exprs, 3, &g_expressions, nullptr) != ENL_OK) {
+      enl_rig_create_builtin(g_context, &g_other_rig) != ENL_OK ||
+      enl_expressions_create(g_context, exprs, 3, &g_expressions, nullptr) != ENL_OK ||
+      enl_rig_get_counts(g_context, g_rig, &morphs, &bones) != ENL_OK || morphs != 52) {
     std::fprintf(stderr, "fuzz_api: setup failed: %s\n", enl_last_error());
     std::abort();
   }
+  g_bones.resize(bones);
+  for (uint32_t b = 0; b < bones; ++b)
+    if (enl_rig_get_bone(g_context, g_rig, b, &g_bones[b]) != ENL_OK) std::abort();
   return 0;
 }
 
@@ -389,6 +741,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   for (enl_character c : s.made) enl_character_destroy(g_context, c);
   for (enl_profile p : s.profiles) enl_profile_destroy(g_context, p);
+  for (const MadeMap& m : s.maps) enl_channel_map_destroy(g_context, m.map);
   const enl_gaze_desc gaze = ENL_GAZE_DESC_DEFAULT;
   const enl_affect_desc affect = ENL_AFFECT_DESC_DEFAULT;
   if (enl_context_set_gaze_desc(g_context, &gaze) != ENL_OK ||
