@@ -481,7 +481,7 @@ void BulkSet(Reader& r, State& s) {
 
 void Step(Reader& r, State& s) {
   enl_context* ctx = g_context;
-  switch (r.U8() % 39) {
+  switch (r.U8() % 40) {
     case 0: {
       if (s.made.size() >= 16) break;
       enl_character_desc d{};
@@ -703,6 +703,11 @@ void Step(Reader& r, State& s) {
     case 36: MakeOrDestroyMap(r, s); break;
     case 37: BulkRead(r, s); break;
     case 38: BulkSet(r, s); break;
+    case 39: {
+      const enl_character c = s.Pick(r);
+      enl_character_set_lod(ctx, c, static_cast<int32_t>(r.U8() % 6) - 1);
+      break;
+    }
   }
 }
 
