@@ -297,6 +297,8 @@ class Runner {
         return call(enl_character_set_blink_rate(context_, c, e.a), "blink rate");
       case K::kWander:
         return call(enl_character_set_gaze_wander(context_, c, e.a, e.b), "wander");
+      case K::kLod:
+        return call(enl_character_set_lod(context_, c, e.mode), "lod");
       case K::kIdleNoise:
         return call(enl_character_set_idle_noise(context_, c, e.a, e.b), "idle noise");
       case K::kProfile: {

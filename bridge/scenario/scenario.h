@@ -84,13 +84,14 @@ struct Event {
     kProfile,       ///< profile name ("" = built-in)
     kReloadProfile, ///< profile name, source, expect_error
     kPlace,         ///< position, yaw
+    kLod,           ///< mode: ENL_LOD_*
   };
   double at = 0;
   std::string pointer;            ///< Where it is in the file ("/timeline/3").
   Kind kind = Kind::kState;
   std::vector<std::string> who;   ///< Character ids (every one for "*").
   std::vector<std::pair<int32_t, float>> values;  ///< state or emotion, grip per hand.
-  int32_t mode = 0;               ///< Conversation mode; wink eye; hold: holding.
+  int32_t mode = 0;               ///< Conversation mode; wink eye; hold: holding; lod.
   float a = 0, b = 0;             ///< Wink hold; breathing rate/depth; wander; noise; hold tension.
   std::array<float, 3> point{0, 0, 0};
   std::vector<PathPoint> path;    ///< Target path (linear between points, held after).

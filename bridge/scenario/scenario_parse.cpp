@@ -59,6 +59,10 @@ constexpr NamedValue kStates[] = {{"fatigue", ENL_STATE_FATIGUE},   {"pain", ENL
 constexpr NamedValue kModes[] = {{"idle", ENL_CONVERSATION_IDLE},
                                  {"listening", ENL_CONVERSATION_LISTENING},
                                  {"speaking", ENL_CONVERSATION_SPEAKING}};
+constexpr NamedValue kLods[] = {{"full", ENL_LOD_FULL},
+                                {"no_fingers", ENL_LOD_NO_FINGERS},
+                                {"face_only", ENL_LOD_FACE_ONLY},
+                                {"off_screen", ENL_LOD_OFF_SCREEN}};
 constexpr NamedValue kEyeOutputs[] = {{"auto", ENL_EYE_OUTPUT_AUTO},
                                       {"bones", ENL_EYE_OUTPUT_BONES},
                                       {"morphs", ENL_EYE_OUTPUT_MORPHS},
@@ -516,6 +520,9 @@ class Parser {
     } else if (key == "conversation") {
       e->kind = K::kConversation;
       if (!Named(v, at, kModes, &e->mode)) return false;
+    } else if (key == "lod") {
+      e->kind = K::kLod;
+      if (!Named(v, at, kLods, &e->mode)) return false;
     } else if (key == "target") {
       return ReadTarget(v, at, e);
     } else if (key == "blink") {
@@ -613,7 +620,7 @@ class Parser {
     } else {
       return Fail(at, "unknown action \"" + key +
                           "\"; an event has one of state, emotion, conversation, target, blink, "
-                          "wink, bones, grip, hold, breathing, blink_rate, wander, idle_noise, "
+                          "wink, bones, grip, hold, breathing, blink_rate, wander, idle_noise, lod, "
                           "profile, reload_profile, place");
     }
     return true;
