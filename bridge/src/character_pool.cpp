@@ -200,6 +200,9 @@ void CharacterPool::Destroy(uint32_t dense) {
 }
 
 void CharacterPool::SetLod(uint32_t i, Lod lod) {
+  // An engine may send every character's tier every frame: the same tier changes nothing
+  // (and leaves the pose serial where it is).
+  if (static_cast<Lod>(lod_[i]) == lod) return;
   if (lod == Lod::kNoFingers || lod == Lod::kFaceOnly) {
     PoseBuffers& pose = pose_[i];
     RestBodyPose(pose.rig->body, lod == Lod::kNoFingers, pose.offsets.data());

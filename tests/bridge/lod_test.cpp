@@ -174,6 +174,39 @@ TEST(Lod, OffScreenComesBackWithTheMoodThatChangedMeanwhile) {
   EXPECT_EQ(f.Weights(full), f.Weights(lod));
 }
 
+// An engine may send every tier every frame: setting the tier a character already has
+// changes nothing, so a serial-based reader (enl_read_poses) skips it.
+TEST(Lod, SettingTheSameTierAgainIsNotAPoseChange) {
+  CharacterFixture f;
+  const enl_character c = f.Create(3);
+  enl_character_update(f.context(), c, kDt);
+  const int32_t morph = 0;
+  enl_channel_map_desc md{};
+  md.rig = f.rig();
+  md.morphs = &morph;
+  md.morph_count = 1;
+  enl_channel_map map{};
+  ASSERT_EQ(enl_channel_map_create(f.context(), &md, &map), ENL_OK) << enl_last_error();
+  float weight = 0.0f;
+  uint32_t serial = 0;
+  uint8_t dirty = 0;
+  enl_pose_read read{};
+  read.characters = &c;
+  read.count = 1;
+  read.map = map;
+  read.space = ENL_BONE_SPACE_OFFSET;
+  read.weights = &weight;
+  read.weight_stride = 1;
+  read.serials = &serial;
+  read.dirty = &dirty;
+  ASSERT_EQ(enl_character_set_lod(f.context(), c, ENL_LOD_NO_FINGERS), ENL_OK);
+  ASSERT_EQ(enl_read_poses(f.context(), &read), ENL_OK);
+  EXPECT_EQ(dirty, 1) << "a new tier is a pose change (the fingers went to rest)";
+  ASSERT_EQ(enl_character_set_lod(f.context(), c, ENL_LOD_NO_FINGERS), ENL_OK);
+  ASSERT_EQ(enl_read_poses(f.context(), &read), ENL_OK);
+  EXPECT_EQ(dirty, 0);
+}
+
 TEST(Lod, UnknownTierIsRefused) {
   CharacterFixture f;
   const enl_character c = f.Create(1);
