@@ -370,7 +370,8 @@ typedef enum enl_lod {
 } enl_lod;
 
 /** Sets a character's level of detail (enl_lod). What the new tier no longer writes goes
- * back to rest at once. Default ENL_LOD_FULL.
+ * back to rest at once. Setting the tier the character already has changes nothing (an
+ * engine may send every character's tier every frame). Default ENL_LOD_FULL.
  * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (unknown tier), ENL_ERROR_INVALID_HANDLE. */
 ENL_API enl_result enl_character_set_lod(enl_context* context, enl_character character,
                                          int32_t lod);
