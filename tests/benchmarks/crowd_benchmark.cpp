@@ -15,8 +15,11 @@
 
 #include "context.h"  // the pool behind the C API, for the per-stage breakdown
 #include "enliven/enliven.h"
+#include "per_character.h"
 
 namespace {
+
+using enliven::bench::SetTimePerCharacter;
 
 std::atomic<uint64_t> g_allocations{0};
 
@@ -33,13 +36,6 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, size_t) noexcept { std::free(p); }
 
 namespace {
-
-void SetTimePerCharacter(benchmark::State& state, uint32_t n) {
-  state.SetItemsProcessed(state.iterations() * n);
-  state.counters["per_character"] = benchmark::Counter(
-      static_cast<double>(n),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-}
 
 // Live bytes through the context's allocator hooks.
 struct CountingHeap {

@@ -11,16 +11,11 @@
 
 #include "enliven/animation/look_at.h"
 #include "enliven/enliven.h"
+#include "per_character.h"
 
 namespace {
 
-// Seconds per character update; the report prints it with an SI prefix ("23.4n" = 23.4 ns).
-void SetTimePerCharacter(benchmark::State& state, uint32_t n) {
-  state.SetItemsProcessed(state.iterations() * n);
-  state.counters["per_character"] = benchmark::Counter(
-      static_cast<double>(n),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-}
+using enliven::bench::SetTimePerCharacter;
 
 struct Crowd {
   enl_context* ctx = nullptr;
