@@ -1,17 +1,17 @@
 # SPDX-FileCopyrightText: 2026 Enliven contributors
 # SPDX-License-Identifier: MIT
-# The public C API and the character that composes mood and animation.
+# The public C API: a checked shim (src/) over the per-frame runtime (runtime/).
 #
 # Three products from one compilation (docs/packaging.md):
-# - `enliven` (libenliven_bridge.a): the bridge alone, linking enliven_mood and
-#   enliven_animation. The tree's own programs and tests link it; they reach the internal
-#   headers (bridge/src) and the C++ libraries below it.
+# - `enliven` (libenliven_bridge.a): the C shim alone, linking enliven_runtime, enliven_mood
+#   and enliven_animation. The tree's own programs and tests link it; they reach the shim's
+#   internal headers (bridge/src) and the C++ libraries below it.
 # - `enliven_static` (libenliven.a) and `enliven_shared` (libenliven.so): the C API as
 #   installed, both made of the objects of the three libraries ($<TARGET_OBJECTS>), so no
 #   source is compiled twice.
 # The installed archive holds mood and animation too, rather than installing them as
 # libraries of their own: a game links one file and sees one name, and the C++ libraries
-# stay internal (no export set, no header, no promise about them). What the archive still
+# stay internal (no export set, no installed header, no promise about them). What the archive still
 # needs from outside (tinygltf, muParser, meshoptimizer; Debian ships them as shared
 # libraries only) is in the CMake package (find_dependency) and in enliven.pc (Libs.private).
 option(ENLIVEN_BUILD_SHARED "Build libenliven.so beside libenliven.a" ON)
@@ -21,6 +21,8 @@ if(DEFINED ENLIVEN_SHARED)
   unset(ENLIVEN_SHARED CACHE)
 endif()
 
+add_subdirectory(runtime)
+
 file(GLOB ENLIVEN_BRIDGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(enliven STATIC ${ENLIVEN_BRIDGE_SOURCES})
 add_library(Enliven::enliven ALIAS enliven)
@@ -28,12 +30,12 @@ add_library(Enliven::enliven ALIAS enliven)
 set_target_properties(enliven PROPERTIES OUTPUT_NAME enliven_bridge
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(enliven PUBLIC include PRIVATE src)
-# nlohmann-json reads mapping files (offline, at rig creation).
-target_link_libraries(enliven PUBLIC enliven_mood
-  PRIVATE enliven_warnings enliven_codegen pcg_cpp nlohmann_json::nlohmann_json)
+target_link_libraries(enliven PUBLIC enliven_runtime
+  PRIVATE enliven_warnings enliven_codegen)
 target_compile_definitions(enliven PRIVATE ENL_BUILDING_LIBRARY)
 
-set(_enl_objects $<TARGET_OBJECTS:enliven> $<TARGET_OBJECTS:enliven_mood>
+set(_enl_objects $<TARGET_OBJECTS:enliven> $<TARGET_OBJECTS:enliven_runtime>
+                 $<TARGET_OBJECTS:enliven_mood>
                  $<TARGET_OBJECTS:enliven_animation>)
 # The shared libraries that the animation objects call into (the rest is header-only).
 set(_enl_external_libs TinyGLTF::TinyGLTF muparser::muparser meshoptimizer::meshoptimizer)

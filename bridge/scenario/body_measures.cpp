@@ -130,7 +130,7 @@ bool BreathSeries(const CharacterTrace& t, const MeasureSpec&, Series* out, std:
   const RigInfo& rig = t.rig;
   const size_t n = t.frames.size();
   out->values.assign(n, 0.0);
-  // 1. The breastbone's swell (breathing alone moves it: bridge/src/body_pose.cpp).
+  // 1. The breastbone's swell (breathing alone moves it: bridge/runtime/src/body_pose.cpp).
   if (const int32_t bb = DrivenRole(rig, "breastbone"); bb >= 0) {
     const RigBone& rb = rig.bones[static_cast<size_t>(bb)];
     for (size_t i = 0; i < n; ++i) {

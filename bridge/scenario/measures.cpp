@@ -160,7 +160,7 @@ bool BoneSeries(const CharacterTrace& t, const MeasureSpec& s, Series* out, std:
     double v = component >= 6 ? 1.0 : 0.0;
     if (pose) {
       // The offset from rest as the C API's OFFSET space and the channel expressions define
-      // it (bridge/src/expression_channels.cpp): rotation rest^-1 * local read as glm's XYZ
+      // it (bridge/runtime/src/expression_channels.cpp): rotation rest^-1 * local read as glm's XYZ
       // Euler angles in degrees, translation local - rest, scale local / rest.
       if (component < 3) {
         const glm::quat local(pose->rotation[3], pose->rotation[0], pose->rotation[1],

@@ -40,7 +40,7 @@ struct MovedMorph {
 };
 
 // The morphs a driven expression moves, from its report note "moves a (1), b (0.5)"
-// (bridge/src/rig_mapping.cpp). Names the rig does not have are skipped.
+// (bridge/runtime/src/rig_mapping.cpp). Names the rig does not have are skipped.
 std::vector<MovedMorph> ParseMoves(const RigInfo& rig, const std::string& note) {
   std::vector<MovedMorph> out;
   const std::string prefix = "moves ";

@@ -6,12 +6,12 @@
 #include "c_api_checks.h"
 #include "enliven/enliven.h"
 
-using enliven::bridge::CharacterPool;
 using enliven::bridge::CheckContext;
 using enliven::bridge::CheckDt;
 using enliven::bridge::CheckPointer;
 using enliven::bridge::Fail;
-using enliven::bridge::Hooks;
+using enliven::runtime::CharacterPool;
+using enliven::runtime::Hooks;
 
 // The C structs are part of the ABI: their layout must not change silently.
 static_assert(sizeof(enl_rig) == 4 && sizeof(enl_character) == 4, "handle size");
@@ -75,7 +75,7 @@ enl_result enl_context_create(const enl_context_desc* desc, enl_context** out_co
                   d.max_characters, CharacterPool::kMaxCapacity);
     if (d.max_rigs > 65535)
       return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: max_rigs %u is over 65535", fn, d.max_rigs);
-    const Hooks hooks{d.allocator};
+    const Hooks hooks = enliven::bridge::HooksOf(d.allocator);
     void* memory = hooks.Alloc(sizeof(enl_context));
     if (!memory) return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: allocator returned NULL", fn);
     try {

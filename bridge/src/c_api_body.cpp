@@ -7,8 +7,8 @@
 
 using enliven::bridge::CheckPointer;
 using enliven::bridge::CheckRange;
-using enliven::bridge::Finite;
 using enliven::bridge::Fail;
+using enliven::bridge::Finite;
 using enliven::bridge::ResolveCharacter;
 
 namespace {

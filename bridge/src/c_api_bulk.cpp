@@ -9,7 +9,6 @@
 #include "channel_map.h"
 
 using enliven::bridge::ChannelMap;
-using enliven::bridge::CharacterPool;
 using enliven::bridge::CheckContext;
 using enliven::bridge::CheckPointer;
 using enliven::bridge::CheckRange;
@@ -18,6 +17,7 @@ using enliven::bridge::Finite;
 using enliven::bridge::InRange;
 using enliven::bridge::kStateCount;
 using enliven::bridge::kStateLimits;
+using enliven::runtime::CharacterPool;
 namespace bridge = enliven::bridge;
 
 static_assert(sizeof(enl_channel_map) == 4, "enl_channel_map layout");
@@ -196,7 +196,7 @@ enl_result enl_read_poses(const enl_context* context, const enl_pose_read* read)
     if (read->count == 0) return ENL_OK;
     ENL_TRY(CheckPointer(read->characters, "read->characters", fn));
     const CharacterPool& pool = context->characters;
-    const bridge::RigEntry* on = rig->get();
+    const enliven::runtime::RigEntry* on = rig->get();
     for (uint32_t k = 0; k < read->count; ++k) {
       const uint32_t i = pool.Resolve(read->characters[k].id);
       if (i == CharacterPool::kInvalid)

@@ -8,13 +8,13 @@
 #include "c_api_checks.h"
 #include "c_api_inputs.h"
 
-using enliven::bridge::CharacterPool;
-using enliven::bridge::CharacterSetup;
 using enliven::bridge::CheckContext;
 using enliven::bridge::CheckDt;
 using enliven::bridge::CheckPointer;
 using enliven::bridge::Fail;
 using enliven::bridge::ResolveCharacter;
+using enliven::runtime::CharacterPool;
+using enliven::runtime::CharacterSetup;
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "c_api_checks.h"
-#include "expression_channels.h"
+#include "enliven/runtime/expression_channels.h"
 
 using enliven::bridge::CheckContext;
 using enliven::bridge::CheckPointer;
@@ -31,7 +31,7 @@ enl_result Register(enl_context* context, SetPtr set, const enliven::animation::
   const uint32_t id = context->characters.AddExpressionSet(std::move(set));
   if (id == 0)
     return Fail(ENL_ERROR_CAPACITY, "%s: the context already holds %u expression sets", fn,
-                enliven::bridge::CharacterPool::kMaxExpressionSets);
+                enliven::runtime::CharacterPool::kMaxExpressionSets);
   out->id = id;
   return ENL_OK;
 }
@@ -61,7 +61,7 @@ enl_result enl_expressions_create(enl_context* context, const enl_expression_des
         }
       }
       enliven::animation::ExpressionError error;
-      SetPtr set = enliven::animation::ExpressionSet::Compile(defs, enliven::bridge::ExpressionChannels(), &error);
+      SetPtr set = enliven::animation::ExpressionSet::Compile(defs, enliven::runtime::ExpressionChannels(), &error);
       return Register(context, std::move(set), error, fn, out_expressions, out_error);
     } catch (const std::bad_alloc&) {
       return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
@@ -79,7 +79,7 @@ enl_result enl_expressions_create_from_json(enl_context* context, const char* js
     ENL_TRY(CheckPointer(out_expressions, "out_expressions", fn));
     try {
       enliven::animation::ExpressionError error;
-      SetPtr set = enliven::animation::ExpressionSet::CompileJson(json, enliven::bridge::ExpressionChannels(), &error);
+      SetPtr set = enliven::animation::ExpressionSet::CompileJson(json, enliven::runtime::ExpressionChannels(), &error);
       return Register(context, std::move(set), error, fn, out_expressions, out_error);
     } catch (const std::bad_alloc&) {
       return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
@@ -101,7 +101,7 @@ enl_result enl_expressions_create_from_file(enl_context* context, const char* pa
       std::ostringstream text;
       text << in.rdbuf();
       enliven::animation::ExpressionError error;
-      SetPtr set = enliven::animation::ExpressionSet::CompileJson(text.str(), enliven::bridge::ExpressionChannels(), &error);
+      SetPtr set = enliven::animation::ExpressionSet::CompileJson(text.str(), enliven::runtime::ExpressionChannels(), &error);
       if (!set) {
         if (out_error) {
           out_error->index = error.index;

@@ -10,16 +10,16 @@
 
 #include "c_api_checks.h"
 #include "c_api_inputs.h"
-#include "pose_math.h"
+#include "enliven/runtime/pose_math.h"
 
 using enliven::bridge::CheckContext;
 using enliven::bridge::CheckPointer;
 using enliven::bridge::CheckRange;
-using enliven::bridge::Finite;
 using enliven::bridge::Fail;
-using enliven::bridge::GazeSettings;
-using enliven::bridge::kDeg;
+using enliven::bridge::Finite;
 using enliven::bridge::ResolveCharacter;
+using enliven::runtime::GazeSettings;
+using enliven::runtime::kDeg;
 
 namespace {
 
@@ -150,7 +150,7 @@ enl_result enl_character_set_facing(enl_context* context, enl_character characte
     ENL_TRY(CheckPointer(up, "up", fn));
     if (!Finite(forward, 3) || !Finite(up, 3))
       return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: forward and up must be finite", fn);
-    using enliven::bridge::UnitDirection;
+    using enliven::runtime::UnitDirection;
     enliven::animation::HeadAxes axes;
     if (!UnitDirection(glm::vec3(forward[0], forward[1], forward[2]), &axes.forward) ||
         !UnitDirection(glm::vec3(up[0], up[1], up[2]), &axes.up))
@@ -174,7 +174,7 @@ enl_result enl_character_set_eye_output(enl_context* context, enl_character char
       return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: unknown eye output %d", fn,
                   static_cast<int>(output));
     context->characters.gaze().input(i).eye_output =
-        static_cast<enliven::bridge::EyeOutput>(output);
+        static_cast<enliven::runtime::EyeOutput>(output);
     return ENL_OK;
   });
 }

@@ -17,9 +17,9 @@ using enliven::bridge::CheckContext;
 using enliven::bridge::CheckPointer;
 using enliven::bridge::CheckRange;
 using enliven::bridge::Fail;
+using enliven::bridge::ResolveCharacter;
 using enliven::bridge::kIntensityMax;
 using enliven::bridge::kIntensityMin;
-using enliven::bridge::ResolveCharacter;
 namespace mood = enliven::mood;
 
 static_assert(ENL_EMOTION_COUNT == mood::kEmotionCount, "enl_emotion follows mood::Emotion");
@@ -87,7 +87,7 @@ enl_result Create(enl_context* context, const char* json, const char* path, cons
     const uint32_t id = context->characters.mood().profiles().Add(std::move(profile));
     if (id == 0)
       return Fail(ENL_ERROR_CAPACITY, "%s: the context already holds %u profiles", fn,
-                  enliven::bridge::ProfileTable::kMaxProfiles - 1);
+                  enliven::runtime::ProfileTable::kMaxProfiles - 1);
     out_profile->id = id;
     return ENL_OK;
   } catch (const std::bad_alloc&) {

@@ -17,7 +17,7 @@ using enliven::bridge::ResolveCharacter;
 struct enl_recorder {
   enl_context* context = nullptr;
   enl_character character{};
-  std::shared_ptr<const enliven::bridge::RigEntry> rig;
+  std::shared_ptr<const enliven::runtime::RigEntry> rig;
   enliven::animation::Recording recording;
 };
 

@@ -10,7 +10,7 @@
 #include "c_api_rig_internal.h"
 #include "enliven/animation/default_character.h"
 #include "enliven/animation/gltf_io.h"
-#include "rig_mapping.h"
+#include "enliven/runtime/rig_mapping.h"
 
 namespace enliven::bridge {
 namespace {
@@ -31,38 +31,15 @@ enl_result AddRigEntry(enl_context* context, animation::RigDesc desc, const RigM
                   [](const enl_context::RigSlot& s) { return s.rig != nullptr; }))
     return Fail(ENL_ERROR_CAPACITY, "%s: the context already holds max_rigs = %u rigs", fn,
                 context->max_rigs);
-  auto entry = std::allocate_shared<RigEntry>(HookAllocator<RigEntry>(&context->hooks));
-  std::string error;
-  if (!animation::Rig::Build(std::move(desc), &entry->rig, &error))
-    return Fail(ENL_ERROR_INVALID_DATA, "%s: %s", fn, error.c_str());
-  CompiledRigMapping compiled;
-  MappingError mapping_error;
-  if (!CompileRigMapping(entry->rig, mapping, &compiled, &mapping_error)) {
-    CopyMappingError(mapping_error, out_error);
-    return Fail(ENL_ERROR_INVALID_DATA, "%s: %s", fn, FormatMappingError(mapping_error).c_str());
+  runtime::RigEntryError error;
+  std::string warning;
+  auto entry = runtime::BuildRigEntry(std::move(desc), mapping, &context->hooks, &error, &warning);
+  if (!entry) {
+    if (error.kind == runtime::RigEntryError::Kind::kInvalidMapping)
+      CopyMappingError(error.mapping, out_error);
+    return Fail(ENL_ERROR_INVALID_DATA, "%s: %s", fn, error.message.c_str());
   }
-  entry->binding = compiled.binding;
-  entry->facing = compiled.facing;
-  entry->retarget = std::move(compiled.retarget);
-  entry->report = std::move(compiled.report);
-  entry->report_text = FormatBindingReport(entry->rig, entry->report);
-  for (int32_t bone : entry->binding.bone)
-    if (bone >= 0 && std::find(entry->driven_bones.begin(), entry->driven_bones.end(), bone) ==
-                         entry->driven_bones.end())
-      entry->driven_bones.push_back(bone);
-  entry->body = MakeBodyBinding(entry->rig, entry->binding, entry->driven_bones, entry->facing);
-  entry->gaze = MakeGazeBinding(entry->rig, entry->binding, entry->driven_bones, entry->facing);
-  const auto morph_count = static_cast<int32_t>(entry->rig.morph_names().size());
-  for (int c = 0; c < animation::kMorphChannelCount; ++c)
-    entry->face_index[c] = entry->binding.morph[c] >= 0 ? entry->binding.morph[c] : morph_count + c;
-  using animation::MorphChannel;
-  if (entry->binding.morph[static_cast<int>(MorphChannel::kEyeBlinkLeft)] < 0 &&
-      entry->retarget.empty()) {
-    const std::string message = "rig '" + entry->rig.name() +
-                                "' has no eyeBlinkLeft/eyeBlinkRight morph targets nor blink "
-                                "expressions: its characters will not show blinks";
-    context->Log(ENL_LOG_WARNING, message.c_str());
-  }
+  if (!warning.empty()) context->Log(ENL_LOG_WARNING, warning.c_str());
   const uint32_t id = context->AddRig(std::move(entry));
   if (id == 0) return Fail(ENL_ERROR_CAPACITY, "%s: no free rig slot", fn);
   out_rig->id = id;
@@ -278,7 +255,7 @@ enl_result enl_rig_get_binding_entry(const enl_context* context, enl_rig rig, ui
     if (index >= report.size())
       return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: index %u is not below the entry count %zu", fn,
                   index, report.size());
-    const enliven::bridge::BindingReportEntry& r = report[index];
+    const enliven::runtime::BindingReportEntry& r = report[index];
     out_entry->kind = static_cast<int32_t>(r.kind);
     out_entry->channel = r.channel.c_str();
     out_entry->bound_to = r.bound_to.c_str();

@@ -10,14 +10,17 @@
 #include "enliven/animation/rig.h"
 #include "enliven/enliven.h"
 
+namespace enliven::runtime {
+struct RigMappingDesc;
+}  // namespace enliven::runtime
+
 namespace enliven::bridge {
 
-struct RigMappingDesc;
-
 /// `mapping` may be null (automatic binding only), else a parsed mapping (rig_mapping.h)
-/// as enl_rig_create's mapping_json gives. Never throws. @return as enl_rig_create (ENL_ERROR_INVALID_DATA when the rig does not
-/// build, ENL_ERROR_CAPACITY, ENL_ERROR_OUT_OF_MEMORY).
+/// as enl_rig_create's mapping_json gives. Never throws. @return as enl_rig_create
+/// (ENL_ERROR_INVALID_DATA when the rig does not build, ENL_ERROR_CAPACITY,
+/// ENL_ERROR_OUT_OF_MEMORY).
 enl_result CreateRigFromDesc(enl_context* context, animation::RigDesc desc,
-                             const RigMappingDesc* mapping, enl_rig* out_rig);
+                             const runtime::RigMappingDesc* mapping, enl_rig* out_rig);
 
 }  // namespace enliven::bridge

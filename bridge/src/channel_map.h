@@ -10,10 +10,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "character_pool.h"
 #include "enliven/animation/transform.h"
 #include "enliven/enliven.h"
-#include "hook_allocator.h"
+#include "enliven/runtime/allocator.h"
+#include "runtime_names.h"
 
 namespace enliven::bridge {
 

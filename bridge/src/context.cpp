@@ -8,16 +8,16 @@ constexpr uint32_t kRigSlotMask = (1u << kRigSlotBits) - 1;
 }  // namespace
 
 enl_context::enl_context(const enl_context_desc& desc, uint32_t max_characters)
-    : hooks{desc.allocator},
+    : hooks(enliven::bridge::HooksOf(desc.allocator)),
       logger(desc.logger),
       max_rigs(desc.max_rigs),
-      rigs(enliven::bridge::HookAllocator<RigSlot>(&hooks)),
+      rigs(enliven::runtime::HookAllocator<RigSlot>(&hooks)),
       characters(&hooks, max_characters),
-      maps(enliven::bridge::HookAllocator<MapSlot>(&hooks)) {
+      maps(enliven::runtime::HookAllocator<MapSlot>(&hooks)) {
   rigs.reserve(max_rigs);
 }
 
-const std::shared_ptr<const enliven::bridge::RigEntry>* enl_context::FindRig(enl_rig rig) const {
+const std::shared_ptr<const enliven::runtime::RigEntry>* enl_context::FindRig(enl_rig rig) const {
   const uint32_t slot_plus_one = rig.id & kRigSlotMask;
   if (slot_plus_one == 0 || slot_plus_one > rigs.size()) return nullptr;
   const RigSlot& s = rigs[slot_plus_one - 1];
@@ -25,7 +25,7 @@ const std::shared_ptr<const enliven::bridge::RigEntry>* enl_context::FindRig(enl
   return &s.rig;
 }
 
-uint32_t enl_context::AddRig(std::shared_ptr<const enliven::bridge::RigEntry> rig) {
+uint32_t enl_context::AddRig(std::shared_ptr<const enliven::runtime::RigEntry> rig) {
   uint32_t slot = 0;
   while (slot < rigs.size() && rigs[slot].rig) ++slot;
   if (slot == rigs.size()) {

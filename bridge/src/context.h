@@ -7,23 +7,23 @@
 #include <vector>
 
 #include "channel_map.h"
-#include "character_pool.h"
 #include "enliven/enliven.h"
-#include "hook_allocator.h"
+#include "enliven/runtime/allocator.h"
+#include "runtime_names.h"
 
 /// The C API's context: allocator and logger hooks, the rig and channel-map tables, the
 /// characters.
 struct enl_context {
-  enliven::bridge::Hooks hooks;
+  enliven::runtime::Hooks hooks;
   enl_logger logger{};
   uint32_t max_rigs = 0;
 
   struct RigSlot {
     uint32_t generation = 0;
-    std::shared_ptr<const enliven::bridge::RigEntry> rig;  // null: free
+    std::shared_ptr<const enliven::runtime::RigEntry> rig;  // null: free
   };
-  std::vector<RigSlot, enliven::bridge::HookAllocator<RigSlot>> rigs;
-  enliven::bridge::CharacterPool characters;
+  std::vector<RigSlot, enliven::runtime::HookAllocator<RigSlot>> rigs;
+  enliven::runtime::CharacterPool characters;
 
   /// Channel maps alive at once (enl_channel_map_create). [Limit: 1024]
   static constexpr uint32_t kMaxChannelMaps = 1024;
@@ -32,14 +32,14 @@ struct enl_context {
     bool alive = false;
     enliven::bridge::ChannelMap map;
   };
-  std::vector<MapSlot, enliven::bridge::HookAllocator<MapSlot>> maps;
+  std::vector<MapSlot, enliven::runtime::HookAllocator<MapSlot>> maps;
 
   enl_context(const enl_context_desc& desc, uint32_t max_characters);
 
   /// The rig behind a handle, or null.
-  const std::shared_ptr<const enliven::bridge::RigEntry>* FindRig(enl_rig rig) const;
+  const std::shared_ptr<const enliven::runtime::RigEntry>* FindRig(enl_rig rig) const;
   /// Stores a rig; returns its handle id, 0 when the table is full.
-  uint32_t AddRig(std::shared_ptr<const enliven::bridge::RigEntry> rig);
+  uint32_t AddRig(std::shared_ptr<const enliven::runtime::RigEntry> rig);
   void RemoveRig(enl_rig rig);
 
   /// The map behind a handle, or null. Its rig may be gone: FindRig(map->rig) says.

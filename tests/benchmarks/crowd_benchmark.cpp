@@ -128,17 +128,17 @@ BENCHMARK(BM_Lod)->ArgsProduct({{0, 1, 2, 3}, {10000}})->Args({0, 100000});
 // One stage alone (CharacterPool::RunStageAlone) on the inputs of the frame before: where
 // the full frame's time goes.
 void BM_Stage(benchmark::State& state) {
-  const auto stage = static_cast<enliven::bridge::CharacterPool::Stage>(state.range(0));
+  const auto stage = static_cast<enliven::runtime::CharacterPool::Stage>(state.range(0));
   constexpr uint32_t kN = 10000;
   Crowd crowd(kN);
-  state.SetLabel(enliven::bridge::CharacterPool::StageName(stage));
+  state.SetLabel(enliven::runtime::CharacterPool::StageName(stage));
   for (auto _ : state) {
     crowd.ctx->characters.RunStageAlone(stage, 0, kN, 1.0f / 60.0f);
     benchmark::ClobberMemory();
   }
   SetTimePerCharacter(state, kN);
 }
-BENCHMARK(BM_Stage)->DenseRange(0, enliven::bridge::CharacterPool::kStageCount - 1);
+BENCHMARK(BM_Stage)->DenseRange(0, enliven::runtime::CharacterPool::kStageCount - 1);
 
 // The frame plus reading every character's 52 weights and its driven bones' rotations in
 // one enl_read_poses call through a channel map (the engine's order: here the rig's own),

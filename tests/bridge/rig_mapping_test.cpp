@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "enliven/enliven.h"
-#include "face_retarget.h"
-#include "rig_mapping.h"
+#include "enliven/runtime/face_retarget.h"
+#include "enliven/runtime/rig_mapping.h"
 #include "support/assets.h"
 #include "support/character_fixture.h"
 
@@ -175,36 +175,36 @@ TEST(RigMapping, BadMappingsAreRefusedWithTheirPosition) {
 // throw out_of_range, which the parser did not catch. Now refused, with the number's position.
 TEST(RigMapping, ANumberPastADoublesRangeIsRefusedWithItsPosition) {
   for (const char* text : {"2299222e442=\"", "{\"facing\": {\"forward\": [1e999, 0, 0]}}"}) {
-    bridge::RigMappingDesc mapping;
-    bridge::MappingError error;
+    runtime::RigMappingDesc mapping;
+    runtime::MappingError error;
     bool ok = true;
-    EXPECT_NO_THROW(ok = bridge::ParseRigMapping(text, "fuzz.json", &mapping, &error)) << text;
+    EXPECT_NO_THROW(ok = runtime::ParseRigMapping(text, "fuzz.json", &mapping, &error)) << text;
     EXPECT_FALSE(ok) << text;
     EXPECT_NE(error.message.find("number out of range"), std::string::npos) << error.message;
     EXPECT_EQ(error.line, 1) << text;
   }
-  bridge::RigMappingDesc mapping;
-  bridge::MappingError error;
-  EXPECT_FALSE(bridge::ParseRigMapping("{\"facing\": {\"forward\": [1e999, 0, 0]}}", "m", &mapping,
+  runtime::RigMappingDesc mapping;
+  runtime::MappingError error;
+  EXPECT_FALSE(runtime::ParseRigMapping("{\"facing\": {\"forward\": [1e999, 0, 0]}}", "m", &mapping,
                                        &error));
-  EXPECT_EQ(error.column, 25) << bridge::FormatMappingError(error);  // at "1e999"
+  EXPECT_EQ(error.column, 25) << runtime::FormatMappingError(error);  // at "1e999"
 }
 
 // Found by fuzz_mapping: a facing vector with a huge component (its squared length
 // overflows float) normalised to NaN, and every bone rotation of the character was NaN.
 // Now it is the unit vector it points along.
 TEST(RigMapping, AFacingWithAHugeComponentIsStillAUnitDirection) {
-  bridge::RigMappingDesc mapping;
-  bridge::MappingError error;
-  ASSERT_TRUE(bridge::ParseRigMapping(
+  runtime::RigMappingDesc mapping;
+  runtime::MappingError error;
+  ASSERT_TRUE(runtime::ParseRigMapping(
       R"({"facing": {"forward": [1, 0, 0], "up": [2.20, 0, 100000000000000000000000]}})", "m",
       &mapping, &error))
-      << bridge::FormatMappingError(error);
+      << runtime::FormatMappingError(error);
   ASSERT_TRUE(mapping.facing.has_value());
   EXPECT_FLOAT_EQ(mapping.facing->forward.x, 1.0f);
   EXPECT_FLOAT_EQ(mapping.facing->up.z, 1.0f);
   EXPECT_FLOAT_EQ(glm::length(mapping.facing->up), 1.0f);
-  EXPECT_FALSE(bridge::ParseRigMapping(R"({"facing": {"forward": [0, 0, 0]}})", "m", &mapping,
+  EXPECT_FALSE(runtime::ParseRigMapping(R"({"facing": {"forward": [0, 0, 0]}})", "m", &mapping,
                                        &error));
   EXPECT_NE(error.message.find("must not be zero"), std::string::npos) << error.message;
 }
@@ -291,8 +291,8 @@ TEST(RigMapping, BuiltInRigReportsEveryRoleItBinds) {
 
 // ---- The retarget's VRM rules, on a hand-made table --------------------------------------
 
-bridge::FaceRetarget TwoExpressions(uint8_t happy_override_blink, bool blink_binary) {
-  using bridge::FaceRetarget;
+runtime::FaceRetarget TwoExpressions(uint8_t happy_override_blink, bool blink_binary) {
+  using runtime::FaceRetarget;
   FaceRetarget r;
   // Expression 0 "blink" moves morph 0; expression 1 "happy" moves morph 1 and overrides
   // the blink group.
@@ -301,13 +301,13 @@ bridge::FaceRetarget TwoExpressions(uint8_t happy_override_blink, bool blink_bin
   blink.first_bind = 0;
   blink.bind_count = 1;
   blink.binary = blink_binary ? 1 : 0;
-  blink.group = bridge::ExpressionGroup::kBlink;
+  blink.group = runtime::ExpressionGroup::kBlink;
   FaceRetarget::Expression happy;
   happy.first_bind = 1;
   happy.bind_count = 1;
   happy.override_blink = happy_override_blink;
   r.expressions = {blink, happy};
-  r.terms = {{bridge::kSourceBlink, -1, 1.0f}, {static_cast<uint16_t>(bridge::kSourceEmotion), -1, 1.0f}};
+  r.terms = {{runtime::kSourceBlink, -1, 1.0f}, {static_cast<uint16_t>(runtime::kSourceEmotion), -1, 1.0f}};
   FaceRetarget::Output o0;
   o0.target = 0;
   o0.to_expression = 1;
@@ -322,10 +322,10 @@ bridge::FaceRetarget TwoExpressions(uint8_t happy_override_blink, bool blink_bin
 }
 
 TEST(FaceRetarget, ExpressionsMoveTheirBindsAndFollowVrmOverrides) {
-  float src[bridge::kSourceCount] = {};
+  float src[runtime::kSourceCount] = {};
   float w[2] = {0.7f, 0.7f};  // stale values from the last frame are reset
-  src[bridge::kSourceBlink] = 0.6f;
-  src[bridge::kSourceEmotion] = 0.5f;  // joy
+  src[runtime::kSourceBlink] = 0.6f;
+  src[runtime::kSourceEmotion] = 0.5f;  // joy
   TwoExpressions(0, false).Run(src, w);
   EXPECT_FLOAT_EQ(w[0], 0.6f);
   EXPECT_FLOAT_EQ(w[1], 0.4f);  // 0.5 x bind weight 0.8
@@ -335,11 +335,11 @@ TEST(FaceRetarget, ExpressionsMoveTheirBindsAndFollowVrmOverrides) {
   EXPECT_FLOAT_EQ(w[0], 0.0f);
   TwoExpressions(0, true).Run(src, w);  // isBinary: 0.6 snaps to 1
   EXPECT_FLOAT_EQ(w[0], 1.0f);
-  src[bridge::kSourceBlink] = 0.4f;
+  src[runtime::kSourceBlink] = 0.4f;
   TwoExpressions(0, true).Run(src, w);
   EXPECT_FLOAT_EQ(w[0], 0.0f);
-  src[bridge::kSourceEmotion] = 0.0f;  // happy inactive: its block does not apply
-  src[bridge::kSourceBlink] = 0.6f;
+  src[runtime::kSourceEmotion] = 0.0f;  // happy inactive: its block does not apply
+  src[runtime::kSourceBlink] = 0.6f;
   TwoExpressions(1, false).Run(src, w);
   EXPECT_FLOAT_EQ(w[0], 0.6f);
 }

@@ -14,8 +14,8 @@
 #include "c_api_rig_internal.h"
 #include "enliven/animation/default_character.h"
 #include "enliven/animation/rig.h"
+#include "enliven/runtime/rig_mapping.h"
 #include "fuzz_common.h"
-#include "rig_mapping.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
-#include "gaze_binding.h"
+#include "enliven/runtime/gaze_binding.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "pose_math.h"
+#include "enliven/runtime/pose_math.h"
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 namespace {
 
 using animation::BoneRole;
@@ -131,4 +131,4 @@ GazeBinding MakeGazeBinding(const animation::Rig& rig, const animation::RigBindi
   return g;
 }
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

@@ -16,7 +16,7 @@
 #include "enliven/animation/fast_trig.h"
 #include "enliven/animation/look_at.h"
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 
 /// Rotation for small Euler offsets (radians; X pitch, Y yaw, Z roll). Noise and breathing
 /// stay under a few degrees, where the first-order quaternion is exact to 1e-5 after
@@ -86,4 +86,4 @@ inline glm::quat InFrame(const glm::quat& frame, const glm::quat& q) {
   return glm::conjugate(frame) * q * frame;
 }
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

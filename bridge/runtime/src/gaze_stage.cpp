@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
-#include "gaze_stage.h"
+#include "enliven/runtime/gaze_stage.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,10 +8,11 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "character_pool.h"
-#include "pose_math.h"
+#include "enliven/runtime/pose_buffers.h"
+#include "enliven/runtime/rig_entry.h"
+#include "enliven/runtime/pose_math.h"
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
@@ -400,4 +401,4 @@ void GazeStage::WriteMorphs(uint32_t i, const GazeBinding& g, const mood::Profil
   }
 }
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

@@ -18,7 +18,7 @@
 #include "enliven/animation/idle_noise.h"
 #include "enliven/animation/rig.h"
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 
 /// Per-rig tables that the body pose needs, computed once when the rig is added.
 struct BodyBinding {
@@ -59,4 +59,4 @@ void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& 
 /// (breastbone, chest, shoulders, fingers). For the levels of detail that stop writing them.
 void RestBodyPose(const BodyBinding& body, bool fingers_only, animation::Transform* offsets);
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

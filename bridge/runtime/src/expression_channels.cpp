@@ -1,12 +1,12 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
-#include "expression_channels.h"
+#include "enliven/runtime/expression_channels.h"
 
 #include <string>
 
 #include <glm/gtc/quaternion.hpp>
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 namespace {
 
 constexpr const char* kComponentNames[kBoneComponentCount] = {
@@ -77,4 +77,4 @@ void WriteBoneComponent(animation::Transform& offset, BoneComponent c, float val
   }
 }
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

@@ -22,7 +22,6 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include "body_pose.h"
 #include "enliven/animation/blink.h"
 #include "enliven/animation/gaze.h"
 #include "enliven/animation/idle_noise.h"
@@ -30,10 +29,11 @@
 #include "enliven/animation/random.h"
 #include "enliven/animation/saccades.h"
 #include "enliven/mood/profile.h"
-#include "gaze_binding.h"
-#include "hook_allocator.h"
+#include "enliven/runtime/allocator.h"
+#include "enliven/runtime/body_pose.h"
+#include "enliven/runtime/gaze_binding.h"
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 
 struct PoseBuffers;
 
@@ -188,4 +188,4 @@ class GazeStage {
   Vec<GazeFrame> frame_;
 };
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

@@ -15,9 +15,9 @@
 #include "enliven/animation/binding.h"
 #include "enliven/animation/rig.h"
 #include "enliven/mood/curve.h"
-#include "face_retarget.h"
+#include "enliven/runtime/face_retarget.h"
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 
 /// Why a mapping was refused: where, and what.
 struct MappingError {
@@ -98,4 +98,4 @@ bool CompileRigMapping(const animation::Rig& rig, const RigMappingDesc* mapping,
 std::string FormatBindingReport(const animation::Rig& rig,
                                 const std::vector<BindingReportEntry>& report);
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

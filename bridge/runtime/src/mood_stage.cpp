@@ -1,10 +1,10 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
-#include "mood_stage.h"
+#include "enliven/runtime/mood_stage.h"
 
 #include <algorithm>
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 namespace {
 
 constexpr uint32_t kSlotBits = 8;
@@ -189,4 +189,4 @@ void MoodStage::Run(uint32_t first, uint32_t count, float dt) {
   }
 }
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

@@ -11,10 +11,10 @@
 #include <system_error>
 
 #include "enliven/mood/json_source.h"
-#include "pose_math.h"
-#include "rig_mapping.h"
+#include "enliven/runtime/pose_math.h"
+#include "enliven/runtime/rig_mapping.h"
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 namespace {
 
 using Json = nlohmann::json;
@@ -316,4 +316,4 @@ bool LoadRigMappingFile(const std::string& path, RigMappingDesc* out, MappingErr
   return ParseRigMapping(text, path, out, error);
 }
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

@@ -2,19 +2,25 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// Routes the containers of a context through the game's allocator hooks (enl_allocator),
-// so that a game that counts or pools its memory sees all of Enliven's.
+// Routes the runtime's containers through the game's allocator hooks, so that a game that
+// counts or pools its memory sees all of Enliven's. The hooks have enl_allocator's shape
+// (the C API passes its own through), but the runtime does not include the C header.
 
 #include <cstddef>
 #include <cstdlib>
 #include <new>
 
-#include "enliven/enliven.h"
+namespace enliven::runtime {
 
-namespace enliven::bridge {
+/// The game's allocator: both functions null means malloc/free.
+struct Allocator {
+  void* (*alloc)(size_t size, void* user_data) = nullptr;
+  void (*free)(void* ptr, void* user_data) = nullptr;
+  void* user_data = nullptr;
+};
 
 struct Hooks {
-  enl_allocator allocator{};  // both NULL: malloc/free
+  Allocator allocator{};
 
   void* Alloc(size_t size) const {
     return allocator.alloc ? allocator.alloc(size, allocator.user_data) : std::malloc(size);
@@ -39,7 +45,7 @@ struct HookAllocator {
 
   T* allocate(size_t n) {
     void* p = hooks->Alloc(n * sizeof(T));
-    if (!p) throw std::bad_alloc();  // caught at the C boundary: ENL_ERROR_OUT_OF_MEMORY
+    if (!p) throw std::bad_alloc();  // the C API turns it into ENL_ERROR_OUT_OF_MEMORY
     return static_cast<T*>(p);
   }
   void deallocate(T* p, size_t) { hooks->Free(p); }
@@ -47,4 +53,4 @@ struct HookAllocator {
   bool operator==(const HookAllocator<U>& o) const { return hooks == o.hooks; }
 };
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

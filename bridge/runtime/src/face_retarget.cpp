@@ -1,11 +1,11 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
-#include "face_retarget.h"
+#include "enliven/runtime/face_retarget.h"
 
 #include <algorithm>
 #include <array>
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 namespace {
 
 constexpr std::array<std::string_view, kSourceCount - kSourceFatigue> kStateNames = {
@@ -76,4 +76,4 @@ void FaceRetarget::Run(const float* sources, float* weights) const {
   }
 }
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

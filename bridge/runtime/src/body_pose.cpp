@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
-#include "body_pose.h"
+#include "enliven/runtime/body_pose.h"
 
 #include <cmath>
 #include <cstring>
@@ -8,9 +8,9 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "enliven/animation/noise.h"
-#include "pose_math.h"
+#include "enliven/runtime/pose_math.h"
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 namespace {
 
 using animation::BoneRole;
@@ -189,4 +189,4 @@ void RestBodyPose(const BodyBinding& body, bool fingers_only, animation::Transfo
     offsets[body.slot[static_cast<int>(r)]] = animation::Transform{};
 }
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

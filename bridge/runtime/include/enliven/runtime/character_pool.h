@@ -15,80 +15,19 @@
 #include <string>
 #include <vector>
 
-#include "body_pose.h"
-#include "enliven/animation/binding.h"
 #include "enliven/animation/blink.h"
 #include "enliven/animation/breathing.h"
 #include "enliven/animation/expressions.h"
 #include "enliven/animation/grip.h"
 #include "enliven/animation/idle_noise.h"
-#include "enliven/animation/rig.h"
 #include "enliven/mood/ai_state.h"
-#include "face_retarget.h"
-#include "gaze_binding.h"
-#include "gaze_stage.h"
-#include "hook_allocator.h"
-#include "mood_stage.h"
-#include "rig_mapping.h"
+#include "enliven/runtime/allocator.h"
+#include "enliven/runtime/gaze_stage.h"
+#include "enliven/runtime/mood_stage.h"
+#include "enliven/runtime/pose_buffers.h"
+#include "enliven/runtime/rig_entry.h"
 
-namespace enliven::bridge {
-
-/// A rig shared by its characters: immutable once made.
-struct RigEntry {
-  animation::Rig rig;
-  animation::RigBinding binding;
-  animation::RigFacing facing;  ///< Which way the rig faces; each character starts so.
-  std::vector<int32_t> driven_bones;  ///< Rig bone indices the pose carries, in role order.
-  BodyBinding body;
-  GazeBinding gaze;
-  /// Weight index per MorphChannel: the rig's morph, or, when the rig lacks it, the
-  /// channel's own slot after the rig's weights (morph count + channel), so the face
-  /// write needs no branch and the retarget and expressions can still read the value.
-  std::array<int32_t, animation::kMorphChannelCount> face_index{};
-  /// Drives the rig's own expressions and morphs (VRM presets, mapped emotions); empty
-  /// for rigs with ARKit targets and no mapping.
-  FaceRetarget retarget;
-  /// What bound to what, for enl_rig_get_binding_* and the command line.
-  std::vector<BindingReportEntry> report;
-  std::string report_text;  ///< FormatBindingReport of the above.
-};
-
-/// A character's output buffers, allocated once at creation.
-struct PoseBuffers {
-  template <typename T>
-  using Vec = std::vector<T, HookAllocator<T>>;
-
-  std::shared_ptr<const RigEntry> rig;
-  /// The rig's morph weights, then one slot per face channel the rig lacks (RigEntry::
-  /// face_index), then one scratch slot.
-  Vec<float> weights;
-  Vec<animation::Transform> offsets;  ///< Per driven bone + 1 scratch slot.
-  /// Bone poses the engine fed in (as offsets from rest), per driven bone; expressions
-  /// read them instead of Enliven's own where `has_input` is set.
-  Vec<animation::Transform> inputs;
-  Vec<uint8_t> has_input;
-
-  explicit PoseBuffers(const Hooks* h)
-      : weights(HookAllocator<float>(h)),
-        offsets(HookAllocator<animation::Transform>(h)),
-        inputs(HookAllocator<animation::Transform>(h)),
-        has_input(HookAllocator<uint8_t>(h)) {}
-  uint32_t morph_count() const {
-    return static_cast<uint32_t>(weights.size()) - 1u - animation::kMorphChannelCount;
-  }
-  uint32_t bone_count() const { return static_cast<uint32_t>(offsets.size() - 1); }
-};
-
-/// How much of a character's pose an update writes (set by the engine per character, e.g.
-/// from its distance to the camera). Every tier advances the whole state (blinks,
-/// breathing, mood, gaze timing), so a character that comes back keeps its rhythm.
-enum class Lod : uint8_t {
-  kFull = 0,
-  kNoFingers = 1,  ///< No finger curls (they rest); the eyes converge at the idle distance.
-  kFaceOnly = 2,   ///< Face weights, eyes, head and neck; the body's bones rest.
-  kOffScreen = 3,  ///< State advances; no pose is written (the last one stays).
-};
-inline constexpr uint8_t kLodCount = 4;
+namespace enliven::runtime {
 
 struct CharacterSetup {
   std::shared_ptr<const RigEntry> rig;
@@ -266,4 +205,4 @@ class CharacterPool {
   std::vector<ExpressionSlot> expression_sets_;  // index = id - 1; null set: free
 };
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

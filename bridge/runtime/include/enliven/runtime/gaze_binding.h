@@ -24,7 +24,7 @@
 #include "enliven/animation/binding.h"
 #include "enliven/animation/rig.h"
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 
 enum GazeJoint : int { kGazeNeck = 0, kGazeHead, kGazeLeftEye, kGazeRightEye, kGazeJointCount };
 
@@ -85,4 +85,4 @@ GazeBinding MakeGazeBinding(const animation::Rig& rig, const animation::RigBindi
                             const std::vector<int32_t>& driven_bones,
                             const animation::RigFacing& facing);
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

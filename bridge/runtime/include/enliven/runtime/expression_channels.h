@@ -10,7 +10,7 @@
 #include "enliven/animation/expressions.h"
 #include "enliven/animation/transform.h"
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 
 enum class BoneComponent : int32_t {
   kRotX, kRotY, kRotZ,  // degrees, XYZ Euler of the offset from rest
@@ -57,4 +57,4 @@ float ReadBoneComponent(const animation::Transform& offset, BoneComponent c);
 /// Writes one bone component into an offset transform.
 void WriteBoneComponent(animation::Transform& offset, BoneComponent c, float value);
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

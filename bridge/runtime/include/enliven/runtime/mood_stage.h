@@ -21,9 +21,9 @@
 
 #include "enliven/mood/affect.h"
 #include "enliven/mood/profile.h"
-#include "hook_allocator.h"
+#include "enliven/runtime/allocator.h"
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 
 /// Profile outputs change by less than a curve's slope times this when skipped.
 inline constexpr float kProfileInputEpsilon = 1e-4f;
@@ -116,4 +116,4 @@ class MoodStage {
   Vec<uint8_t> output_changed_;
 };
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

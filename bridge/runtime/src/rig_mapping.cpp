@@ -10,9 +10,9 @@
 #include <sstream>
 
 #include "enliven/mood/json_source.h"
-#include "rig_mapping.h"
+#include "enliven/runtime/rig_mapping.h"
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 namespace {
 
 using animation::BindSource;
@@ -534,4 +534,4 @@ std::string FormatBindingReport(const animation::Rig& rig,
   return s.str();
 }
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

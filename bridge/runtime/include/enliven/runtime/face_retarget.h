@@ -22,7 +22,7 @@
 #include "enliven/mood/affect.h"
 #include "enliven/mood/curve.h"
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 
 /// What a retarget term reads, per character and frame.
 enum RetargetSource : uint16_t {
@@ -95,4 +95,4 @@ struct FaceRetarget {
   void Run(const float* sources, float* weights) const;
 };
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

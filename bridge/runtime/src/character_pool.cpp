@@ -1,14 +1,14 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
-#include "character_pool.h"
+#include "enliven/runtime/character_pool.h"
 
 #include <algorithm>
 
 #include "enliven/mood/drive_mapping.h"
 #include "enliven/mood/profile.h"
-#include "expression_channels.h"
+#include "enliven/runtime/expression_channels.h"
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 namespace {
 constexpr uint32_t kSlotMask = (1u << CharacterPool::kSlotBits) - 1;
 constexpr uint32_t kGenerationMask = 0xFFFu;
@@ -455,9 +455,9 @@ void CharacterPool::RunRetarget(uint32_t i) {
   rig.retarget.Run(src, w);
 }
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime
 
-namespace enliven::bridge {
+namespace enliven::runtime {
 namespace {
 
 // Reads channel `id` of one character (expression_channels.h's layout).
@@ -594,4 +594,4 @@ bool CharacterPool::SetExpressions(uint32_t dense, uint32_t id) {
   return true;
 }
 
-}  // namespace enliven::bridge
+}  // namespace enliven::runtime

@@ -1,0 +1,58 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// What a frame writes per character, declared apart from the stages that write it: the
+// body, gaze, face and expression stages meet only here (and in the controller outputs the
+// pool hands each of them), never in each other's state.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "enliven/animation/channels.h"
+#include "enliven/animation/transform.h"
+#include "enliven/runtime/allocator.h"
+
+namespace enliven::runtime {
+
+struct RigEntry;
+
+/// A character's output buffers, allocated once at creation.
+struct PoseBuffers {
+  template <typename T>
+  using Vec = std::vector<T, HookAllocator<T>>;
+
+  std::shared_ptr<const RigEntry> rig;
+  /// The rig's morph weights, then one slot per face channel the rig lacks (RigEntry::
+  /// face_index), then one scratch slot.
+  Vec<float> weights;
+  Vec<animation::Transform> offsets;  ///< Per driven bone + 1 scratch slot.
+  /// Bone poses the engine fed in (as offsets from rest), per driven bone; expressions
+  /// read them instead of Enliven's own where `has_input` is set.
+  Vec<animation::Transform> inputs;
+  Vec<uint8_t> has_input;
+
+  explicit PoseBuffers(const Hooks* h)
+      : weights(HookAllocator<float>(h)),
+        offsets(HookAllocator<animation::Transform>(h)),
+        inputs(HookAllocator<animation::Transform>(h)),
+        has_input(HookAllocator<uint8_t>(h)) {}
+  uint32_t morph_count() const {
+    return static_cast<uint32_t>(weights.size()) - 1u - animation::kMorphChannelCount;
+  }
+  uint32_t bone_count() const { return static_cast<uint32_t>(offsets.size() - 1); }
+};
+
+/// How much of a character's pose an update writes (set by the engine per character, e.g.
+/// from its distance to the camera). Every tier advances the whole state (blinks,
+/// breathing, mood, gaze timing), so a character that comes back keeps its rhythm.
+enum class Lod : uint8_t {
+  kFull = 0,
+  kNoFingers = 1,  ///< No finger curls (they rest); the eyes converge at the idle distance.
+  kFaceOnly = 2,   ///< Face weights, eyes, head and neck; the body's bones rest.
+  kOffScreen = 3,  ///< State advances; no pose is written (the last one stays).
+};
+inline constexpr uint8_t kLodCount = 4;
+
+}  // namespace enliven::runtime
