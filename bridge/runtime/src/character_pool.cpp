@@ -63,6 +63,7 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
       pose_serial_(HookAllocator<uint32_t>(hooks)),
       face_stale_(HookAllocator<uint8_t>(hooks)),
       lod_(HookAllocator<uint8_t>(hooks)),
+      shift_blink_(HookAllocator<uint8_t>(hooks)),
       pose_(HookAllocator<PoseBuffers>(hooks)),
       gaze_(hooks),
       mood_(hooks) {
@@ -93,6 +94,7 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
   pose_serial_.reserve(capacity_);
   face_stale_.reserve(capacity_);
   lod_.reserve(capacity_);
+  shift_blink_.reserve(capacity_);
   pose_.reserve(capacity_);
   gaze_.Reserve(capacity_);
   mood_.Reserve(capacity_);
@@ -156,6 +158,7 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   pose_serial_.push_back(1);  // never 0 (pose_serial)
   face_stale_.push_back(1);
   lod_.push_back(static_cast<uint8_t>(Lod::kFull));
+  shift_blink_.push_back(0);
   pose_.push_back(std::move(pose));
   weights_.push_back(pose_.back().weights.data());
   gaze_.Push(seed);
@@ -190,6 +193,7 @@ void CharacterPool::Destroy(uint32_t dense) {
   SwapRemove(pose_serial_, dense);
   SwapRemove(face_stale_, dense);
   SwapRemove(lod_, dense);
+  SwapRemove(shift_blink_, dense);
   SwapRemove(pose_, dense);
   gaze_.SwapRemove(dense);
   mood_.SwapRemove(dense);
@@ -311,11 +315,17 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
 void CharacterPool::RunGazeStage(uint32_t first, uint32_t count, float dt) {
   gaze_.Run(first, count, dt, std::span<PoseBuffers>(pose_.data(), pose_.size()),
             std::span<const animation::IdleNoiseOutput>(noise_out_.data(), noise_out_.size()),
-            std::span<animation::BlinkState>(blink_.data(), blink_.size()),
+            std::span<uint8_t>(shift_blink_.data(), shift_blink_.size()),
             std::span<const uint8_t>(lod_.data(), lod_.size()));
 }
 
 void CharacterPool::RunBlinkStage(uint32_t first, uint32_t count, float dt) {
+  // The gaze stage's requests (a large shift), taken up in the frame that made them.
+  for (uint32_t i = first; i < first + count; ++i)
+    if (shift_blink_[i]) {
+      animation::RequestBlink(blink_[i]);
+      shift_blink_[i] = 0;
+    }
   animation::BlinkJob blink;
   blink.dt = dt;
   blink.params = &blink_params_;

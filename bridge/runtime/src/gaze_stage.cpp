@@ -171,7 +171,7 @@ void GazeStage::SwapRemove(uint32_t i) {
 
 void GazeStage::Run(uint32_t first, uint32_t count, float dt, std::span<PoseBuffers> poses,
                     std::span<const animation::IdleNoiseOutput> noise,
-                    std::span<animation::BlinkState> blinks, std::span<const uint8_t> lods) {
+                    std::span<uint8_t> blink_requests, std::span<const uint8_t> lods) {
   const GazeSettings& s = settings_;
   const float step = std::min(dt, animation::kGazeMaxStep);
   // 0. Conversation: mutual-gaze and aversion bouts while talking to the target. The
@@ -260,7 +260,7 @@ void GazeStage::Run(uint32_t first, uint32_t count, float dt, std::span<PoseBuff
     if (lod == Lod::kOffScreen) {
       f.tracking = tr.influence;
       f.reachable = in.has_target && solution_[i].reachable ? 1 : 0;
-      TriggerShiftBlink(i, blinks[i]);
+      TriggerShiftBlink(i, blink_requests[i]);
       continue;
     }
     const Axes a = AxesInP(g, in.facing);
@@ -358,11 +358,11 @@ void GazeStage::Run(uint32_t first, uint32_t count, float dt, std::span<PoseBuff
         tracking && vergence_on &&
         glm::dot(f.direction_p, glm::normalize(target_p - eye_mid)) >= std::cos(s.on_target_tolerance);
     f.time_on_target = on_target ? f.time_on_target + dt : 0.0f;
-    TriggerShiftBlink(i, blinks[i]);
+    TriggerShiftBlink(i, blink_requests[i]);
   }
 }
 
-void GazeStage::TriggerShiftBlink(uint32_t i, animation::BlinkState& blink) {
+void GazeStage::TriggerShiftBlink(uint32_t i, uint8_t& blink_request) {
   // A large shift (the job's gaze this far from where it is asked to go) blinks most of
   // the time; re-armed once the gaze has nearly arrived.
   const GazeSettings& s = settings_;
@@ -372,7 +372,7 @@ void GazeStage::TriggerShiftBlink(uint32_t i, animation::BlinkState& blink) {
   const float lag = std::sqrt(lag_yaw * lag_yaw + lag_pitch * lag_pitch);
   if (blink_armed_[i] && lag > s.shift_blink_threshold) {
     blink_armed_[i] = 0;
-    if (rng_[i].Uniform() < s.shift_blink_probability) animation::RequestBlink(blink);
+    if (rng_[i].Uniform() < s.shift_blink_probability) blink_request = 1;
   } else if (!blink_armed_[i] && lag < 0.5f * s.shift_blink_threshold) {
     blink_armed_[i] = 1;
   }

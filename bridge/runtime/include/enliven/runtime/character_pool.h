@@ -198,6 +198,9 @@ class CharacterPool {
   /// moves every frame, unless expressions or the rig's retarget also write weights.
   Vec<uint8_t> face_stale_;
   Vec<uint8_t> lod_;  ///< Lod per character.
+  /// Set by the gaze stage when a large shift asks for a blink; the blink stage takes it
+  /// up (the gaze never writes the blink's state).
+  Vec<uint8_t> shift_blink_;
   Vec<PoseBuffers> pose_;  // Moving one keeps its buffers where they are.
   GazeStage gaze_;         // The gaze's own per-character arrays, indexed alike.
   MoodStage mood_;         // Affect and profile per character, indexed alike.

@@ -153,12 +153,13 @@ class GazeStage {
 
   /// Advances characters [first, first + count): solves, moves the joints, writes the
   /// neck/head/eye offsets into `poses` (after the body pose, whose chest rotation moves
-  /// the chain's parent), and requests blinks in `blinks` for large shifts. `lods`
+  /// the chain's parent), and sets `blink_requests` (1) for large shifts that ask for a
+  /// blink: the blink stage takes them up, so the gaze never touches its state. `lods`
   /// (character_pool.h's Lod per character): no vergence from kNoFingers on, no pose
   /// (nor the eye aim that only feeds it) for kOffScreen; the state advances at every tier.
   void Run(uint32_t first, uint32_t count, float dt, std::span<PoseBuffers> poses,
            std::span<const animation::IdleNoiseOutput> noise,
-           std::span<animation::BlinkState> blinks, std::span<const uint8_t> lods);
+           std::span<uint8_t> blink_requests, std::span<const uint8_t> lods);
 
   /// Writes character i's eyeLook weights and adds its lids' rise to the profile's eyeWide
   /// (its eyeBlink share, lid_down, is merged with the blink by the caller).
@@ -169,7 +170,7 @@ class GazeStage {
   glm::mat4 ChainParentWorld(uint32_t i, const PoseBuffers& pose) const;
 
  private:
-  void TriggerShiftBlink(uint32_t i, animation::BlinkState& blink);
+  void TriggerShiftBlink(uint32_t i, uint8_t& blink_request);
 
   GazeSettings settings_;
   Vec<GazeInput> input_;
