@@ -6,8 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
+#include <vector>
 
+#include "c_api_rig_internal.h"
+#include "enliven/animation/gltf_io.h"
 #include "support/character_fixture.h"
 
 namespace enliven::test {
@@ -345,6 +349,67 @@ TEST(Grip, CurlRisesWithTensionAndAFistStaysAnatomical) {
     }
   EXPECT_LE(curl[4][0][1], 55.0);  // thumb MCP
   EXPECT_LE(curl[4][0][2], 80.0);  // thumb IP
+}
+
+// Found by fuzz_gltf (tests/fuzz): a root with a zero scale on one axis (how glTF files hide
+// a node) made every bone below it singular, and the shoulders' breathing lift, expressed
+// through the inverse of the parent's matrix, became NaN translations. The lift now falls
+// back to the parent's rotation, and the shoulders still rise with each breath.
+TEST(Breathing, AZeroScaledRootKeepsTheShouldersFiniteAndBreathing) {
+  const std::string gltf = R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+ "nodes": [{"name": "Root", "children": [1], "scale": [0, 1, 1]},
+           {"name": "Hips", "children": [2], "translation": [0, 1, 0]},
+           {"name": "Spine", "children": [3], "translation": [0, 0.2, 0]},
+           {"name": "Chest", "children": [4, 5, 6], "translation": [0, 0.2, 0]},
+           {"name": "LeftShoulder", "translation": [0.05, 0.2, 0]},
+           {"name": "RightShoulder", "translation": [-0.05, 0.2, 0]},
+           {"name": "Head", "translation": [0, 0.3, 0]}],
+ "extensionsUsed": ["VRMC_vrm"],
+ "extensions": {"VRMC_vrm": {"specVersion": "1.0", "humanoid": {"humanBones": {"hips": {"node": 1},
+   "spine": {"node": 2}, "chest": {"node": 3}, "leftShoulder": {"node": 4},
+   "rightShoulder": {"node": 5}, "head": {"node": 6}}}}}})";
+  animation::RigDesc desc;
+  std::string error;
+  ASSERT_TRUE(animation::LoadRigDescFromGltfMemory(
+      std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(gltf.data()), gltf.size()), &desc,
+      &error))
+      << error;
+  enl_context* ctx = nullptr;
+  ASSERT_EQ(enl_context_create(nullptr, &ctx), ENL_OK);
+  enl_rig rig{};
+  ASSERT_EQ(bridge::CreateRigFromDesc(ctx, std::move(desc), nullptr, &rig), ENL_OK)
+      << enl_last_error();
+  enl_character_desc cd{};
+  cd.rig = rig;
+  cd.seed = 1;
+  enl_character c{};
+  ASSERT_EQ(enl_character_create(ctx, &cd, &c), ENL_OK);
+  uint32_t n = 0;
+  ASSERT_EQ(enl_character_get_bone_count(ctx, c, &n), ENL_OK);
+  int shoulder = -1;
+  for (uint32_t i = 0; i < n; ++i) {
+    const char* name = nullptr;
+    ASSERT_EQ(enl_character_get_bone_name(ctx, c, i, &name), ENL_OK);
+    if (std::string(name) == "LeftShoulder") shoulder = static_cast<int>(i);
+  }
+  ASSERT_GE(shoulder, 0);
+  std::vector<enl_bone_pose> poses(n);
+  float lo = 1e9f, hi = -1e9f;
+  for (int frame = 0; frame < 60 * 12; ++frame) {  // 12 s: a few breaths
+    ASSERT_EQ(enl_character_update(ctx, c, 1.0f / 60.0f), ENL_OK);
+    ASSERT_EQ(enl_character_get_bone_poses(ctx, c, ENL_BONE_SPACE_LOCAL, poses.data(), n), ENL_OK);
+    for (const enl_bone_pose& p : poses)
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_TRUE(std::isfinite(p.translation[k])) << "bone " << p.bone_index << " frame " << frame;
+        ASSERT_TRUE(std::isfinite(p.scale[k])) << "bone " << p.bone_index << " frame " << frame;
+      }
+    lo = std::min(lo, poses[static_cast<size_t>(shoulder)].translation[1]);
+    hi = std::max(hi, poses[static_cast<size_t>(shoulder)].translation[1]);
+  }
+  // docs/breathing.md: the shoulders rise a few millimetres with each breath.
+  EXPECT_GT(hi - lo, 0.001f) << "the shoulder should still rise with the breath";
+  EXPECT_LT(hi - lo, 0.05f);
+  enl_context_destroy(ctx);
 }
 
 }  // namespace

@@ -66,6 +66,16 @@ constexpr FingerRole kFingerRoles[] = {
 
 glm::vec3 Position(const glm::mat4& m) { return glm::vec3(m[3]); }
 
+// One metre along the character's up in a parent's space (its units and axes). A parent
+// with a collapsed axis (a zero scale on it or above it, as glTF files hide nodes) has no
+// inverse: then the lift follows its rotation alone, at the rig's units. Found by fuzz_gltf:
+// the inverse gave NaN shoulder translations.
+glm::vec3 UpInParent(const glm::mat4& parent_model, const glm::vec3& up) {
+  const glm::vec3 lift = glm::inverse(glm::mat3(parent_model)) * up;
+  if (std::isfinite(lift.x) && std::isfinite(lift.y) && std::isfinite(lift.z)) return lift;
+  return glm::inverse(RigidRotation(parent_model)) * up;
+}
+
 // A small rotation about the character's axes (x about its left, y up, z forward), in a
 // bone's local axes.
 glm::quat SmallRotationIn(const glm::mat3& axes, float x, float y, float z) {
@@ -121,7 +131,7 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
     body.shoulder_axes[h] = axes_of(shoulders[h]);
     const int32_t b = binding.bone[static_cast<int>(shoulders[h])];
     if (b >= 0 && bones[b].parent >= 0)
-      body.shoulder_lift[h] = glm::inverse(glm::mat3(model[bones[b].parent])) * facing.up;
+      body.shoulder_lift[h] = UpInParent(model[bones[b].parent], facing.up);
     else if (b >= 0)
       body.shoulder_lift[h] = facing.up;
   }
