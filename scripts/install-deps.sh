@@ -3,7 +3,8 @@
 # SPDX-License-Identifier: MIT
 # Installs what the build needs from Debian's packages, and only what is missing.
 #   scripts/install-deps.sh runtime   # what the demo needs
-#   scripts/install-deps.sh test      # plus test tools and the glTF validator (npm)
+#   scripts/install-deps.sh test      # plus test tools, Python's cffi/numpy/pytest and the
+#                                     # glTF validator (npm)
 #   scripts/install-deps.sh fuzz      # plus Clang 14 and its libFuzzer/sanitizer runtimes
 set -euo pipefail
 
@@ -16,6 +17,9 @@ packages=(cmake make g++ pkg-config libglm-dev libtinygltf-dev nlohmann-json3-de
 if [[ "$what" == "test" ]]; then
   # gltfpack makes the EXT_meshopt_compression files the importer tests read.
   packages+=(libgtest-dev libbenchmark-dev gltfpack)
+  # The Python package (python/) and its pytest suite: cffi loads libenliven.so, numpy holds
+  # the poses. Debian's, for Debian's python3 (python/CMakeLists.txt picks the interpreter).
+  packages+=(python3 python3-cffi python3-numpy python3-pytest)
   # Node and npm run the Khronos glTF validator; a machine that has node already keeps it.
   command -v node >/dev/null 2>&1 || packages+=(nodejs)
   command -v npm >/dev/null 2>&1 || packages+=(npm)
