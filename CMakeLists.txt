@@ -97,4 +97,6 @@ if(ENLIVEN_BUILD_TESTS)
   enable_testing()
   find_package(GTest CONFIG REQUIRED)
   add_subdirectory(tests)
+  # The Python package's pytest suite over libenliven.so (python/, docs/python.md).
+  add_subdirectory(python)
 endif()
