@@ -59,6 +59,7 @@ add_test(NAME python.pytest
     ENLIVEN_TOOL=${_tool}
     ENLIVEN_LAYOUT_PROBE=$<TARGET_FILE:enliven_python_layout_probe>
     ENLIVEN_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    ENLIVEN_ASSETS_DIR=${ENLIVEN_ASSETS_DIR}
     ENLIVEN_NM=${CMAKE_NM}
     ${_enl_python} ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_pytest.py
       -q -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest

@@ -5,7 +5,8 @@
 
 Where they are looked for, first found wins:
 - the header: $ENLIVEN_HEADER; the source tree this package sits in
-  (bridge/include/enliven/enliven.h); <prefix>/include/enliven/enliven.h beside the library.
+  (bridge/include/enliven/enliven.h); <prefix>/include/enliven/enliven.h beside the library;
+  the system's include folders.
 - the library: $ENLIVEN_LIBRARY; <source tree>/build/bridge/libenliven.so; the system's
   search (an installed libenliven.so on the loader's path)."""
 
@@ -41,6 +42,7 @@ def _header_path(library):
     # An installed tree: <prefix>/lib[/<multiarch>]/libenliven.so, <prefix>/include/...
     for parent in Path(library).resolve().parents[:3]:
         candidates.append(parent / "include" / "enliven" / "enliven.h")
+    candidates += [Path(p) / "enliven" / "enliven.h" for p in ("/usr/local/include", "/usr/include")]
     for candidate in candidates:
         if candidate.is_file():
             return candidate
