@@ -8,9 +8,15 @@ holds the header's constant macros (ENL_MAX_DT, ENL_INPUT_*, ENL_*_DESC_DEFAULT)
 
 from ._loaded import ffi, lib, macros, library_path, header_path
 from ._errors import EnlivenError, Result
-from ._context import (BONE_SPACES, CONVERSATION_MODES, EMOTIONS, LODS, STATES, Bone,
-                       Character, Context, Poses, Rig, input_state_bit)
+from ._character import (BONE_SPACES, CONVERSATION_MODES, EMOTIONS, LODS, STATES, Bone,
+                         Character, Poses, Rig, input_state_bit)
+from ._context import Context
 from .scenario import Expectation, ScenarioRun, find_tool, run_scenarios
+
+__all__ = ["BONE_SPACES", "CONVERSATION_MODES", "EMOTIONS", "LODS", "STATES", "Bone",
+           "Character", "Context", "EnlivenError", "Expectation", "Poses", "Result", "Rig",
+           "ScenarioRun", "ffi", "find_tool", "header_path", "input_state_bit", "lib",
+           "library_path", "macros", "run_scenarios", "version"]
 
 
 def version():

@@ -1,154 +1,14 @@
 # SPDX-FileCopyrightText: 2026 Enliven contributors
 # SPDX-License-Identifier: MIT
-"""Context, Rig and Character over the C API: create, set the AI's state in bulk
+"""Context over the C API: create rigs and characters, set the AI's state in bulk
 (enl_set_character_inputs), update, read poses in bulk (enl_read_poses) as numpy arrays."""
-
-from collections import namedtuple
 
 import numpy as np
 
+from ._character import (BONE_SPACES, CONVERSATION_MODES, EMOTIONS, LODS, STATES, Character,
+                         Poses, Rig, _choice, input_state_bit)
 from ._errors import check
 from ._loaded import ffi, lib, macros
-
-
-def _enum(c_type, prefix):
-    """{lower-case name: value} of a header enum, e.g. enl_lod -> {"full": 0, ...}."""
-    return {name.removeprefix(prefix).lower(): value
-            for name, value in ffi.typeof(c_type).relements.items()
-            if not name.endswith("_COUNT")}
-
-
-STATES = _enum("enl_state", "ENL_STATE_")                    # fatigue, pain, pleasure, ...
-EMOTIONS = _enum("enl_emotion", "ENL_EMOTION_")              # joy, sadness, ...
-CONVERSATION_MODES = _enum("enl_conversation_mode", "ENL_CONVERSATION_")  # idle, ...
-LODS = _enum("enl_lod", "ENL_LOD_")                          # full, ..., off_screen
-BONE_SPACES = _enum("enl_bone_space", "ENL_BONE_SPACE_")     # local, offset
-
-
-def input_state_bit(state):
-    """ENL_INPUT_STATE_BIT(s), the header's one function-like macro (the layout test checks
-    it against the C compiler's)."""
-    return 1 << state
-
-
-Bone = namedtuple("Bone", "index name role parent driven_index translation rotation scale")
-Poses = namedtuple("Poses", "weights rotations translations scales")
-Poses.__doc__ = """One bulk read: weights (N, M) in [0, 1]; rotations (N, B, 4) unit
-quaternions x, y, z, w in parent space; translations (N, B, 3) metres, parent space;
-scales (N, B, 3). Row k is characters[k]; float32, the library's own values bit for bit."""
-
-
-def _choice(value, names, what):
-    if isinstance(value, str):
-        if value.lower() not in names:
-            raise ValueError(f"unknown {what} {value!r}; one of {sorted(names)}")
-        return names[value.lower()]
-    return int(value)
-
-
-class Rig:
-    """A rig of a context: the built-in character or a glTF/VRM file."""
-
-    def __init__(self, context, out):
-        self.context = context
-        self._owner = out  # the memory `handle` views
-        self.handle = handle = out[0]
-        morphs = ffi.new("uint32_t*")
-        bones = ffi.new("uint32_t*")
-        check(lib.enl_rig_get_counts(context._ptr, handle, morphs, bones), "enl_rig_get_counts")
-        self.morph_count = morphs[0]
-        self.bone_count = bones[0]
-        self._bones = None
-
-    @property
-    def bones(self):
-        """Every bone of the rig in rig order (enl_rig_get_bone), with its rest transform.
-        Read once: a rig does not change."""
-        if self._bones is None:
-            self._bones = self._read_bones()
-        return self._bones
-
-    def _read_bones(self):
-        out = ffi.new("enl_rig_bone*")
-        result = []
-        for i in range(self.bone_count):
-            check(lib.enl_rig_get_bone(self.context._ptr, self.handle, i, out), "enl_rig_get_bone")
-            result.append(Bone(i, ffi.string(out.name).decode(), ffi.string(out.role).decode(),
-                               out.parent, out.driven_index, tuple(out.translation),
-                               tuple(out.rotation), tuple(out.scale)))
-        return result
-
-    def destroy(self):
-        check(lib.enl_rig_destroy(self.context._ptr, self.handle), "enl_rig_destroy")
-
-
-class Character:
-    """One living character on a rig. `handle` is its enl_character."""
-
-    def __init__(self, context, rig, out):
-        self.context = context
-        self.rig = rig
-        self._owner = out  # the memory `handle` views
-        self.handle = out[0]
-
-    def _names(self, count_fn, name_fn):
-        ctx = self.context._ptr
-        n = ffi.new("uint32_t*")
-        check(getattr(lib, count_fn)(ctx, self.handle, n), count_fn)
-        name = ffi.new("const char**")
-        names = []
-        for i in range(n[0]):
-            check(getattr(lib, name_fn)(ctx, self.handle, i, name), name_fn)
-            names.append(ffi.string(name[0]).decode())
-        return names
-
-    @property
-    def morph_names(self):
-        """The rig's morph targets, in the order of weights()."""
-        return self._names("enl_character_get_morph_count", "enl_character_get_morph_name")
-
-    @property
-    def bone_names(self):
-        """The driven bones, in the order of bone_poses()."""
-        return self._names("enl_character_get_bone_count", "enl_character_get_bone_name")
-
-    def weights(self):
-        """The pose's morph weights, one per rig morph (enl_character_get_morph_weights)."""
-        out = np.zeros(self.rig.morph_count, np.float32)
-        check(lib.enl_character_get_morph_weights(self.context._ptr, self.handle,
-                                                  ffi.from_buffer("float[]", out), out.size),
-              "enl_character_get_morph_weights")
-        return out
-
-    def bone_poses(self, space="local"):
-        """The driven bones' poses (enl_character_get_bone_poses) as a Poses without
-        weights, plus their rig bone indices: (Poses, indices)."""
-        n = len(self.bone_names)
-        poses = ffi.new("enl_bone_pose[]", max(n, 1))
-        check(lib.enl_character_get_bone_poses(self.context._ptr, self.handle,
-                                               _choice(space, BONE_SPACES, "bone space"),
-                                               poses, n), "enl_character_get_bone_poses")
-        raw = [poses[i] for i in range(n)]
-        as_array = lambda field, width: np.array([list(getattr(p, field)) for p in raw],
-                                                 np.float32).reshape(n, width)
-        return (Poses(None, as_array("rotation", 4), as_array("translation", 3),
-                      as_array("scale", 3)),
-                [p.bone_index for p in raw])
-
-    @property
-    def time(self):
-        """Seconds this character has lived."""
-        out = ffi.new("double*")
-        check(lib.enl_character_get_time(self.context._ptr, self.handle, out),
-              "enl_character_get_time")
-        return out[0]
-
-    def request_blink(self):
-        check(lib.enl_character_request_blink(self.context._ptr, self.handle),
-              "enl_character_request_blink")
-
-    def destroy(self):
-        check(lib.enl_character_destroy(self.context._ptr, self.handle), "enl_character_destroy")
 
 
 class Context:
@@ -293,12 +153,19 @@ class Context:
             bone_slots = tuple(index.get(name, -1) for name in bones)
         return morph_slots, bone_slots
 
-    def read_poses(self, characters, morphs=None, bones=None, space="local"):
+    def read_poses(self, characters, morphs=None, bones=None, space="local", *, out=None,
+                   serials=None):
         """Every character's pose in one enl_read_poses call, as a Poses of numpy arrays.
         The characters share one rig. morphs: names of the morph slots, in your order
         (None: the rig's morphs in rig order); bones: names or roles of the bone slots (None:
         the driven bones, in Character.bone_names order). A slot the rig lacks keeps weight
-        0 and the identity transform. space: "local" or "offset"."""
+        0 and the identity transform. space: "local" or "offset".
+
+        To skip the characters whose pose has not changed since the last read (as an engine
+        uploads only what changed): serials, a uint32 array of N zeros at first, kept from
+        read to read, and out, the Poses of the previous read of the same characters and
+        slots. The rows of changed poses are written into out, the others left as they are;
+        out is returned, its dirty saying which rows were written."""
         n = len(characters)
         if n == 0:
             raise ValueError("read_poses needs at least one character")
@@ -309,9 +176,19 @@ class Context:
             self._slots[key] = self._resolve(characters[0], morphs, bones)
         morph_slots, bone_slots = self._slots[key]
         m, b = len(morph_slots), len(bone_slots)
-        poses = Poses(np.zeros((n, m), np.float32),
-                      np.tile(np.array([0, 0, 0, 1], np.float32), (n, b, 1)),
-                      np.zeros((n, b, 3), np.float32), np.ones((n, b, 3), np.float32))
+        if out is None:
+            poses = Poses(np.zeros((n, m), np.float32),
+                          np.tile(np.array([0, 0, 0, 1], np.float32), (n, b, 1)),
+                          np.zeros((n, b, 3), np.float32), np.ones((n, b, 3), np.float32),
+                          np.zeros(n, bool))
+        else:
+            poses = out
+            for field, shape in (("weights", (n, m)), ("rotations", (n, b, 4)),
+                                 ("translations", (n, b, 3)), ("scales", (n, b, 3))):
+                _check_array(getattr(out, field), shape, np.float32, f"out.{field}")
+            _check_array(out.dirty, (n,), bool, "out.dirty")
+        if serials is not None:
+            _check_array(serials, (n,), np.uint32, "serials")
         handles = ffi.new("enl_character[]", [c.handle for c in characters])
         buffer = lambda a: ffi.from_buffer("float[]", a) if a.size else ffi.NULL
         read = ffi.new("enl_pose_read*", {
@@ -321,5 +198,18 @@ class Context:
             "rotations": buffer(poses.rotations), "rotation_stride": 4 * b,
             "translations": buffer(poses.translations), "translation_stride": 3 * b,
             "scales": buffer(poses.scales), "scale_stride": 3 * b})
+        dirty = np.zeros(n, np.uint8)
+        if serials is not None:
+            read.serials = ffi.from_buffer("uint32_t[]", serials)
+            read.dirty = ffi.from_buffer("uint8_t[]", dirty)
         check(lib.enl_read_poses(self._ptr, read), "enl_read_poses")
+        poses.dirty[:] = dirty.astype(bool) if serials is not None else True
         return poses
+
+
+def _check_array(a, shape, dtype, name):
+    """The library writes through the array's buffer: it must be exactly what it expects."""
+    if not (isinstance(a, np.ndarray) and a.shape == shape and a.dtype == dtype
+            and a.flags.c_contiguous and a.flags.writeable):
+        raise ValueError(f"{name} must be a writable C-contiguous {np.dtype(dtype).name} "
+                         f"array of shape {shape}")

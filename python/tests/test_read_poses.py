@@ -63,3 +63,27 @@ def test_weights_stay_in_0_1(context, crowd):
     weights = context.read_poses(crowd).weights
     assert weights.dtype == np.float32
     assert np.all((weights >= 0) & (weights <= 1))
+
+
+def test_serials_skip_the_poses_that_did_not_change(context, crowd):
+    serials = np.zeros(len(crowd), np.uint32)
+    poses = context.read_poses(crowd, serials=serials)
+    assert poses.dirty.all() and (serials != 0).all()
+    context.set_inputs(crowd, lod=["full", "off_screen", "full", "off_screen", "full"])
+    context.update(DT)
+    context.read_poses(crowd, serials=serials, out=poses)  # the lod change is a new pose
+    poses.weights[1] = 42.0  # the engine's own value in a row the next read must skip
+    context.update(DT)
+    again = context.read_poses(crowd, serials=serials, out=poses)
+    assert again is poses
+    assert poses.dirty.tolist() == [True, False, True, False, True]
+    assert np.all(poses.weights[1] == 42.0)
+    assert np.array_equal(poses.weights[2], crowd[2].weights())
+
+
+def test_out_arrays_of_the_wrong_shape_are_refused(context, crowd):
+    poses = context.read_poses(crowd[:2])
+    with pytest.raises(ValueError):
+        context.read_poses(crowd, out=poses)
+    with pytest.raises(ValueError):
+        context.read_poses(crowd, serials=np.zeros(len(crowd), np.int64))
