@@ -3,6 +3,7 @@
 # The two commands of the README. Each installs what is missing, configures and builds.
 #   make demo   run the demo on the built-in character (writes build/demo/)
 #   make test   build everything and run every test
+#   make viewer the live viewer on SCENE (default: two NPCs talking); prints its URL
 #   make fuzz   build the libFuzzer targets (Clang) in build-fuzz/ and run each for
 #               FUZZ_SECONDS (default 60) on its corpus
 #   make sanitize  every test under ASan+UBSan (build-asan/), the threaded ones under TSan
@@ -20,13 +21,25 @@ FUZZ_SECONDS ?= 60
 # FUZZ_RUNS=N: N inputs per target with a fixed seed instead (CI's reproducible smoke).
 FUZZ_RUNS ?=
 
-.PHONY: demo test build-demo build-test bench fuzz sanitize soak build-soak clean
+.PHONY: demo test viewer build-viewer build-demo build-test bench fuzz sanitize soak build-soak clean
 
 demo: build-demo
 	$(BUILD_DIR)/demos/enliven_demo --out-dir $(BUILD_DIR)/demo
 
 test: build-test
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# The live viewer (docs/watch_it.md): the scene's characters computed live by Enliven,
+# shown by a three.js page at the URL it prints. PORT=0 picks a free port.
+SCENE ?= tests/scenarios/two_npcs_talking.json
+PORT ?= 8765
+viewer: build-viewer
+	$(BUILD_DIR)/demos/viewer/enliven_viewer $(SCENE) --assets "$(ASSETS_DIR)" --port $(PORT)
+
+build-viewer:
+	BUILD_DIR=$(BUILD_DIR) scripts/install-deps.sh viewer
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DENLIVEN_ASSETS_DIR="$(ASSETS_DIR)"
+	cmake --build $(BUILD_DIR) --target enliven_viewer -j $(JOBS)
 
 bench: build-test
 	$(BUILD_DIR)/tests/benchmarks/update_benchmark
