@@ -125,7 +125,20 @@ function frame(focusId) {
     const centre = box.getCenter(new THREE.Vector3());
     const size = box.getSize(new THREE.Vector3()).length();
     centre.y = box.max.y - 0.25 * (box.max.y - box.min.y);
-    camera.position.set(centre.x, centre.y + 0.1 * size, centre.z + 1.6 * size + 0.5);
+    // From where the NPCs face on average (VRM 0.x models face -Z); NPCs facing each
+    // other are seen from the side of the line between them.
+    const view = new THREE.Vector3();
+    for (const n of npcs) view.add(new THREE.Vector3().fromArray(n.info.forward).applyQuaternion(n.root.quaternion));
+    view.y = 0;
+    if (view.length() < 0.5 * npcs.length && npcs.length > 1) {
+      const between = npcs[1].root.position.clone().sub(npcs[0].root.position);
+      view.crossVectors(new THREE.Vector3(0, 1, 0), between);
+      if (view.dot(new THREE.Vector3().fromArray(npcs[0].info.forward).applyQuaternion(npcs[0].root.quaternion)) < 0) view.negate();
+    }
+    if (view.lengthSq() < 1e-6) view.set(0, 0, 1);
+    view.normalize();
+    camera.position.copy(centre).addScaledVector(view, 1.6 * size + 0.5);
+    camera.position.y += 0.1 * size;
     orbit.target.copy(centre);
   }
   orbit.update();
