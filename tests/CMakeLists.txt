@@ -188,6 +188,25 @@ if(TARGET enliven_cli)
   set_tests_properties(cli.bake_scenario PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*talking_a.glb: a, [0-9]+ frames.*talking_b.glb: b")
 endif()
 
+# The live viewer in headless Chromium (tests/viewer/browser_test.mjs, docs/watch_it.md):
+# screenshots of the face compared region by region, no console error; it also renders the
+# stills of docs/watch_it.md into output/viewer/stills. Skips (77) only when Chromium cannot
+# be started; scripts/install-deps.sh test installs it and the npm modules in <build>/tools.
+if(TARGET enliven_viewer AND ENLIVEN_NODE_EXECUTABLE)
+  find_program(ENLIVEN_CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
+  set(_chromium chromium)
+  if(ENLIVEN_CHROMIUM_EXECUTABLE)
+    set(_chromium "${ENLIVEN_CHROMIUM_EXECUTABLE}")
+  endif()
+  add_test(NAME viewer.browser COMMAND "${ENLIVEN_NODE_EXECUTABLE}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.mjs"
+    --viewer "$<TARGET_FILE:enliven_viewer>" --scenario "${CMAKE_CURRENT_SOURCE_DIR}/viewer/face_closeup.json"
+    --modules "${PROJECT_BINARY_DIR}/tools" --chromium "${_chromium}"
+    --out "${CMAKE_CURRENT_BINARY_DIR}/output/viewer" --stills "${CMAKE_CURRENT_BINARY_DIR}/output/viewer/stills")
+  # SwiftShader draws on the CPU: the test takes both cores while it runs.
+  set_tests_properties(viewer.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 PROCESSORS 2)
+endif()
+
 # The soak (docs/testing.md, "Soak"; issue 12): a seeded random game-AI script through the
 # C API on two contexts, one updated on 1 thread and one in ranges on 2, compared bit for
 # bit and checked every frame, no channel stuck, the first and the last hour's figures
