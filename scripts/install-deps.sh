@@ -85,8 +85,8 @@ viewer_npm=(three@0.187.0 @pixiv/three-vrm@3.5.5)
 test_npm=(playwright-core@1.65.2 pngjs@7.0.0)
 
 if [[ "$what" == "test" || "$what" == "viewer" ]]; then
-  # One npm call for all of them, for either mode: `npm install --no-save` into a prefix
-  # without a package.json keeps only what that call names.
+  # One npm call names them all, for either mode, so that whatever a `--no-save` install
+  # into a prefix without a package.json keeps of an earlier one, every one is there.
   all_npm=(gltf-validator@2.0.0-dev.3.10 "${viewer_npm[@]}" "${test_npm[@]}")
   for marker in gltf-validator three @pixiv/three-vrm playwright-core pngjs; do
     if [[ ! -f "$build_dir/tools/node_modules/$marker/package.json" ]]; then

@@ -191,7 +191,9 @@ endif()
 # The live viewer in headless Chromium (tests/viewer/browser_test.mjs, docs/watch_it.md):
 # screenshots of the face compared region by region, no console error; it also renders the
 # stills of docs/watch_it.md into output/viewer/stills. Skips (77) only when Chromium cannot
-# be started; scripts/install-deps.sh test installs it and the npm modules in <build>/tools.
+# be started; scripts/install-deps.sh test installs it and the npm modules in <build>/tools
+# (the folder of the validator, ENLIVEN_GLTF_VALIDATOR_MODULES: the sanitizer builds share
+# the main build's).
 if(TARGET enliven_viewer AND ENLIVEN_NODE_EXECUTABLE)
   find_program(ENLIVEN_CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
   set(_chromium chromium)
@@ -201,7 +203,7 @@ if(TARGET enliven_viewer AND ENLIVEN_NODE_EXECUTABLE)
   add_test(NAME viewer.browser COMMAND "${ENLIVEN_NODE_EXECUTABLE}"
     "${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.mjs"
     --viewer "$<TARGET_FILE:enliven_viewer>" --scenario "${CMAKE_CURRENT_SOURCE_DIR}/viewer/face_closeup.json"
-    --modules "${PROJECT_BINARY_DIR}/tools" --chromium "${_chromium}"
+    --modules "${ENLIVEN_GLTF_VALIDATOR_MODULES}" --chromium "${_chromium}"
     --out "${CMAKE_CURRENT_BINARY_DIR}/output/viewer" --stills "${CMAKE_CURRENT_BINARY_DIR}/output/viewer/stills")
   # SwiftShader draws on the CPU: the test takes both cores while it runs.
   set_tests_properties(viewer.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 PROCESSORS 2)
