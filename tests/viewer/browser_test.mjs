@@ -40,6 +40,9 @@ function check(ok, what) {
 // The viewer, paused: frames advance only when this script steps them.
 const viewer = spawn(args.viewer, [args.scenario, '--paused', '--port', '0',
   '--modules-dir', path.join(args.modules, 'node_modules')], { stdio: ['ignore', 'pipe', 'inherit'] });
+// However this script ends (a failure, the watchdog, ctest's timeout), the viewer goes too.
+process.on('exit', () => { viewer.kill(); });
+process.on('SIGTERM', () => process.exit(1));
 const url = await new Promise((resolve, reject) => {
   let text = '';
   const timer = setTimeout(() => reject(new Error('the viewer printed no URL in 30 s')), 30000);
