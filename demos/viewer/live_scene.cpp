@@ -124,10 +124,21 @@ bool LiveScene::Load(const enliven::scenario::Scenario& scenario, const std::str
     }
     characters_.push_back(c);
   }
+  timeline_ = scenario.timeline;
   return Step(0.0f, error);  // the first pose, so that a poll before any frame has one
 }
 
 bool LiveScene::Step(float dt, std::string* error) {
+  PlayTimeline(time_ + dt);
+  // A target on another character follows its eyes as of the last frame (as the
+  // scenario runner does).
+  for (auto& c : characters_) {
+    if (c.follow < 0) continue;
+    enl_gaze_state other{};
+    enl_character_get_gaze(context_, characters_[size_t(c.follow)].handle, &other);
+    std::copy(other.origin, other.origin + 3, c.target);
+    enl_character_set_attention_target(context_, c.handle, c.target);
+  }
   const auto start = std::chrono::steady_clock::now();
   const enl_result r = enl_context_update(context_, dt);
   const auto end = std::chrono::steady_clock::now();
@@ -140,6 +151,79 @@ bool LiveScene::Step(float dt, std::string* error) {
   if (dt > 0) ++frame_;
   time_ += dt;
   return true;
+}
+
+void LiveScene::PlayTimeline(double until) {
+  while (next_event_ < timeline_.size() && timeline_[next_event_].at <= until) {
+    const auto& e = timeline_[next_event_++];
+    for (const auto& who : e.who)
+      if (LiveCharacter* c = Find(who)) ApplyEvent(e, *c);
+  }
+}
+
+void LiveScene::ApplyEvent(const enliven::scenario::Event& e, LiveCharacter& c) {
+  using K = enliven::scenario::Event::Kind;
+  const enl_character h = c.handle;
+  enl_result r = ENL_OK;
+  switch (e.kind) {
+    case K::kState:
+      for (const auto& [s, v] : e.values) {
+        r = enl_character_set_state(context_, h, s, v);
+        if (r == ENL_OK && s >= 0 && s < 5) c.state[s] = v;
+      }
+      break;
+    case K::kEmotion:
+      for (const auto& [em, v] : e.values) {
+        r = enl_character_set_emotion(context_, h, em, v);
+        if (r == ENL_OK && em >= 0 && em < ENL_EMOTION_COUNT) c.emotion[em] = v;
+      }
+      break;
+    case K::kConversation:
+      r = enl_character_set_conversation_mode(context_, h, e.mode);
+      if (r == ENL_OK) c.conversation = e.mode;
+      break;
+    case K::kTarget:
+      if (e.relative_target || !e.path.empty()) {
+        fprintf(stderr, "viewer: %s (%s): relative targets and target paths are not played\n",
+                e.pointer.c_str(), c.id.c_str());
+        return;
+      }
+      c.follow = -1;
+      if (!e.target_character.empty()) {
+        for (size_t i = 0; i < characters_.size(); ++i)
+          if (characters_[i].id == e.target_character && &characters_[i] != &c) c.follow = int(i);
+        c.has_target = c.follow >= 0;
+        return;
+      }
+      std::copy(e.point.begin(), e.point.end(), c.target);
+      r = enl_character_set_attention_target(context_, h, c.target);
+      c.has_target = r == ENL_OK;
+      break;
+    case K::kClearTarget:
+      c.follow = -1;
+      c.has_target = false;
+      r = enl_character_clear_attention_target(context_, h);
+      break;
+    case K::kBlink: r = enl_character_request_blink(context_, h); break;
+    case K::kWink: r = enl_character_request_wink(context_, h, e.mode, e.a); break;
+    case K::kLod:
+      r = enl_character_set_lod(context_, h, e.mode);
+      if (r == ENL_OK) c.lod = e.mode;
+      break;
+    case K::kBlinkRate: r = enl_character_set_blink_rate(context_, h, e.a); break;
+    case K::kBreathing: r = enl_character_set_breathing(context_, h, e.a, e.b); break;
+    case K::kWander: r = enl_character_set_gaze_wander(context_, h, e.a, e.b); break;
+    case K::kIdleNoise: r = enl_character_set_idle_noise(context_, h, e.a, e.b); break;
+    case K::kGrip:
+      for (const auto& [hand, v] : e.values) r = enl_character_set_grip(context_, h, hand, v);
+      break;
+    default:
+      fprintf(stderr, "viewer: %s (%s): this kind of event is not played by the viewer\n",
+              e.pointer.c_str(), c.id.c_str());
+      return;
+  }
+  if (r != ENL_OK)
+    fprintf(stderr, "viewer: %s (%s): %s\n", e.pointer.c_str(), c.id.c_str(), enl_last_error());
 }
 
 LiveCharacter* LiveScene::Find(const std::string& id) {
@@ -206,6 +290,7 @@ bool LiveScene::Control(const json& body, std::string* error) {
       c->lod = value.get<int32_t>();
     } else if (key == "target") {
       if (value.is_null()) {
+        c->follow = -1;
         c->has_target = false;
         if (!call(enl_character_clear_attention_target(context_, c->handle), key)) return false;
         continue;
@@ -215,6 +300,7 @@ bool LiveScene::Control(const json& body, std::string* error) {
         *error = "target: [x, y, z] in metres, world space, or null";
         return false;
       }
+      c->follow = -1;  // the page's target replaces the timeline's
       float p[3] = {value[0].get<float>(), value[1].get<float>(), value[2].get<float>()};
       if (!call(enl_character_set_attention_target(context_, c->handle, p), key)) return false;
       c->has_target = true;

@@ -3,9 +3,9 @@
 #pragma once
 
 // The scene the live viewer shows: a scenario file's characters (bridge/scenario) made
-// through the C API, advanced frame by frame, steered by the page's controls. The
-// scenario's timeline and expectations are not played: the page is the AI here.
-// Not thread safe: the server holds one lock around every call.
+// through the C API, advanced frame by frame, their timeline played as it comes due, and
+// steered by the page's controls on top. Expectations are not checked (that is `enliven
+// scenario`). Not thread safe: the server holds one lock around every call.
 
 #include <array>
 #include <cstdint>
@@ -34,6 +34,7 @@ struct LiveCharacter {
   int32_t lod = ENL_LOD_FULL;
   bool has_target = false;
   float target[3] = {0, 0, 0};
+  int follow = -1;  ///< A timeline target on another character's eyes: its index.
 };
 
 class LiveScene {
@@ -61,6 +62,13 @@ class LiveScene {
 
  private:
   LiveCharacter* Find(const std::string& id);
+  /// Plays the timeline's events due by `until` seconds; what the viewer cannot play
+  /// (target paths, bones, profiles...) is said once on stderr and skipped.
+  void PlayTimeline(double until);
+  void ApplyEvent(const enliven::scenario::Event& e, LiveCharacter& c);
+
+  std::vector<enliven::scenario::Event> timeline_;
+  size_t next_event_ = 0;
 
   enl_context* context_ = nullptr;
   std::vector<LiveCharacter> characters_;
