@@ -406,6 +406,18 @@ class Runner {
       } else {
         PathAt(*e, now - live.move_start, p);
       }
+      if (e->within > 0) {
+        // The game's awareness radius, from the eyes as the C API reported them last frame.
+        const float* eyes = out_->trace.characters[i].frames.back().gaze.origin;
+        const double d = std::hypot(p[0] - eyes[0], p[1] - eyes[1], p[2] - eyes[2]);
+        if (d > e->within) {
+          if (live.inputs.has_target &&
+              enl_character_clear_attention_target(context_, live.handle) != ENL_OK)
+            EventFailed(*e, s_.characters[i].id, LastError("moving target"));
+          live.inputs.has_target = false;
+          continue;
+        }
+      }
       std::copy(p, p + 3, live.inputs.target);
       live.inputs.has_target = true;
       if (enl_character_set_attention_target(context_, live.handle, p) != ENL_OK) {

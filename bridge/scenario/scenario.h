@@ -97,6 +97,9 @@ struct Event {
   std::vector<PathPoint> path;    ///< Target path (linear between points, held after).
   bool loop = false;              ///< The path repeats.
   std::string target_character;   ///< Target onto another character's eyes.
+  /// A moving target (path or character) is attended only while it is within this many
+  /// metres of the character's eyes, and cleared beyond (0: at any distance).
+  float within = 0;
   /// A target placed from the character's own eyes and facing when the event happens:
   /// `a` metres away, `b` degrees to its left, `c` degrees up.
   bool relative_target = false;

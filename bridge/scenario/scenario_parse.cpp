@@ -367,8 +367,9 @@ class Parser {
         const Json& x = item.value();
         if (key == "id") {
           if (!String(x, q, &c.id)) return false;
-          if (c.id == "*" || c.id.find_first_of(".[],") != std::string::npos)
-            return Fail(q, "an id may not be \"*\" nor hold . [ ] or ,");
+          // '*' ends a "who" pattern; . [ ] , separate trace column names.
+          if (c.id.find_first_of("*.[],") != std::string::npos)
+            return Fail(q, "an id may not hold * . [ ] or ,");
         } else if (key == "model") {
           if (x.is_string() && x.get_ref<const std::string&>() == "builtin") c.model = "builtin";
           else if (!Path(x, q, &c.model)) return false;
@@ -410,18 +411,30 @@ class Parser {
       return true;
     }
     std::vector<std::string> ids;
+    // An id, or "guard_*": every character whose id starts with "guard_" (a crowd's groups).
+    auto add = [&](const std::string& name, const std::string& where) {
+      if (!name.ends_with('*')) {
+        if (!out_->Find(name)) return Fail(where, "no character \"" + name + "\"");
+        ids.push_back(name);
+        return true;
+      }
+      const std::string prefix = name.substr(0, name.size() - 1);
+      const size_t before = ids.size();
+      for (const CharacterSpec& c : out_->characters)
+        if (c.id.starts_with(prefix)) ids.push_back(c.id);
+      if (ids.size() == before) return Fail(where, "no character id starts with \"" + prefix + "\"");
+      return true;
+    };
     if (v.is_string()) {
-      ids.push_back(v.get<std::string>());
+      if (!add(v.get<std::string>(), at)) return false;
     } else if (v.is_array() && !v.empty()) {
       for (size_t i = 0; i < v.size(); ++i) {
         if (!v[i].is_string()) return Fail(Child(at, i), "expected a character id");
-        ids.push_back(v[i].get<std::string>());
+        if (!add(v[i].get<std::string>(), Child(at, i))) return false;
       }
     } else {
-      return Fail(at, "who is a character id, an array of them, or \"*\"");
+      return Fail(at, "who is a character id, an id prefix ending in *, an array of them, or \"*\"");
     }
-    for (const std::string& id : ids)
-      if (!out_->Find(id)) return Fail(at, "no character \"" + id + "\"");
     *out = std::move(ids);
     return true;
   }
@@ -670,6 +683,8 @@ class Parser {
             return Fail(Child(q, i), "path times start at 0 or later and increase");
           e->path.push_back({point[0], {point[1], point[2], point[3]}});
         }
+      } else if (item.key() == "within") {
+        if (!Float(item.value(), q, 0.01, 1e6, &e->within)) return false;
       } else if (item.key() == "loop") {
         if (!item.value().is_boolean()) return Fail(q, "loop is true or false");
         e->loop = item.value().get<bool>();
@@ -684,13 +699,13 @@ class Parser {
         if (!Float(item.value(), q, -90.0, 90.0, &e->c)) return false;
       } else {
         return Fail(q, "unknown key \"" + item.key() +
-                           "\"; a target has path and loop, character, or distance, yaw_deg and pitch_deg");
+                           "\"; a target has path and loop, character, within, or distance, yaw_deg and pitch_deg");
       }
     }
     if (e->relative_target) {
       if (e->a <= 0) return Fail(at, "a target relative to the character needs \"distance\" (metres)");
-      if (!e->path.empty() || !e->target_character.empty() || e->loop)
-        return Fail(at, "a relative target (distance, yaw_deg, pitch_deg) takes no path or character");
+      if (!e->path.empty() || !e->target_character.empty() || e->loop || e->within > 0)
+        return Fail(at, "a relative target (distance, yaw_deg, pitch_deg) takes no path, character or within");
       return true;
     }
     if (e->path.empty() == e->target_character.empty())

@@ -150,6 +150,46 @@ TEST(ScenarioFormat, ErrorsNameLineColumnAndKey) {
   }
 }
 
+// A crowd's groups by id prefix, and the awareness radius of a moving target.
+TEST(ScenarioFormat, WhoPrefixesAndWithinRadius) {
+  const Scenario s = MustParse(R"({"duration": 5,
+    "characters": [{"id": "near_1"}, {"id": "near_2"}, {"id": "far_1"}],
+    "timeline": [
+      {"at": 1, "who": "near_*", "target": {"character": "far_1", "within": 4.5}},
+      {"at": 1, "who": ["far_*", "near_1"], "blink": true}],
+    "expect": [{"who": "near_*", "measure": "blinks_per_minute", "min": 1}]})");
+  ASSERT_EQ(s.timeline.size(), 2u);
+  EXPECT_EQ(s.timeline[0].who, (std::vector<std::string>{"near_1", "near_2"}));
+  EXPECT_FLOAT_EQ(s.timeline[0].within, 4.5f);
+  EXPECT_EQ(s.timeline[1].who, (std::vector<std::string>{"far_1", "near_1"}));
+  ASSERT_EQ(s.expectations.size(), 2u) << "one per character the prefix names";
+  EXPECT_EQ(s.expectations[1].who, "near_2");
+
+  const char* two = R"({"duration": 5, "characters": [{"id": "a"}, {"id": "b"}],)";
+  struct Case {
+    std::string text;
+    const char* key;
+    const char* message;
+  };
+  const Case cases[] = {
+      {std::string(two) + R"( "timeline": [{"at": 1, "who": "c_*", "blink": true}]})",
+       "/timeline/0/who", "no character id starts with \"c_\""},
+      {std::string(two) + R"( "timeline": [{"at": 1, "who": ["a", "z*"], "blink": true}]})",
+       "/timeline/0/who/1", "no character id starts with \"z\""},
+      {std::string(two) + R"( "timeline": [{"at": 1, "who": "a", "target": {"character": "b", "within": 0}}]})",
+       "/timeline/0/target/within", "outside"},
+      {std::string(two) + R"( "timeline": [{"at": 1, "who": "a", "target": {"distance": 2, "within": 3}}]})",
+       "/timeline/0/target", "takes no path, character or within"},
+      {R"({"duration": 5, "characters": [{"id": "a*"}]})", "/characters/0/id", "may not hold *"},
+  };
+  for (const Case& c : cases) {
+    const ScenarioError e = MustFail(c.text);
+    EXPECT_EQ(e.key, c.key) << FormatScenarioError(e);
+    EXPECT_NE(e.message.find(c.message), std::string::npos) << FormatScenarioError(e);
+    EXPECT_GT(e.line, 0);
+  }
+}
+
 TEST(ScenarioFormat, AFolderOrAMissingFileIsAClearError) {
   Scenario s;
   ScenarioError e;
@@ -247,6 +287,29 @@ TEST(ScenarioRunner, TargetsFollowTheirPathAndTheOtherCharactersEyes) {
       for (int j = 0; j < 3; ++j) EXPECT_EQ(b[k].inputs.target[j], a[k - 1].gaze.origin[j]);
     }
   }
+}
+
+// "within": the target is set only while it is within the radius of the character's eyes
+// (as the C API reported them), and the head turns only then.
+TEST(ScenarioRunner, AWithinTargetIsAttendedOnlyInsideItsRadius) {
+  const Scenario s = MustParse(R"({"duration": 12, "fps": 30,
+    "characters": [{"id": "a", "seed": 9}],
+    "timeline": [{"at": 0, "target": {"path": [[0, 10, 1.6, 1], [10, -10, 1.6, 1]], "within": 3}}]})");
+  const RunResult run = MustRun(s);
+  EXPECT_TRUE(run.event_failures.empty());
+  const auto& frames = run.trace.characters.at(0).frames;
+  int inside = 0, outside = 0;
+  for (size_t k = 1; k < frames.size(); ++k) {
+    const float* eyes = frames[k - 1].gaze.origin;
+    const double t = frames[k].time - frames[k].dt;
+    const double x = 10.0 - 2.0 * t;  // the path where this frame's update began
+    const double d = std::hypot(x - eyes[0], 1.6 - eyes[1], 1.0 - eyes[2]);
+    if (std::abs(d - 3.0) < 0.1) continue;  // the frame rounding at the edge
+    EXPECT_EQ(frames[k].inputs.has_target, d < 3.0) << "t " << t << " d " << d;
+    (d < 3.0 ? inside : outside)++;
+  }
+  EXPECT_GT(inside, 60);
+  EXPECT_GT(outside, 150);
 }
 
 TEST(ScenarioRunner, RefusedEventsAndWrongReloadOutcomesAreFailures) {
