@@ -516,7 +516,7 @@ void AppendU32(std::vector<uint8_t>* out, size_t value) {
     out->push_back(static_cast<uint8_t>(v >> shift & 0xFF));
 }
 
-std::vector<uint8_t> Bake(const Rig& rig, const Recording& recording) {
+std::vector<uint8_t> Bake(const Rig& rig, const Recording& recording, bool* added_animation) {
   const std::string& path = rig.source().path;
   if (path.empty()) throw BakeError("the rig was not loaded from a file");
   CheckRecording(rig, recording);
@@ -525,6 +525,7 @@ std::vector<uint8_t> Bake(const Rig& rig, const Recording& recording) {
   Sink sink = EmbedResources(&source, std::filesystem::path(path).parent_path());
   const size_t size_before = sink.bytes.size();
   const bool animated = AddAnimation(rig, recording, doc, sink);
+  if (added_animation) *added_animation = animated;
   Json& buffers = doc["buffers"];
   bool write_bin = sink.is_bin_chunk;
   if (sink.created && !animated) {
@@ -566,7 +567,8 @@ std::vector<uint8_t> Bake(const Rig& rig, const Recording& recording) {
 }  // namespace
 
 bool WriteAnimatedSourceGlbMemory(const Rig& rig, const Recording& recording,
-                                  std::vector<uint8_t>* out, std::string* error) {
+                                  std::vector<uint8_t>* out, std::string* error,
+                                  bool* added_animation) {
   const std::string what = "bake onto '" + rig.source().path + "'";
   auto fail = [&](const std::string& message) {
     if (error) *error = what + ": " + message;
@@ -574,7 +576,7 @@ bool WriteAnimatedSourceGlbMemory(const Rig& rig, const Recording& recording,
   };
   if (!out) return fail("output is null");
   try {
-    *out = Bake(rig, recording);
+    *out = Bake(rig, recording, added_animation);
   } catch (const BakeError& e) {
     return fail(e.what());
   } catch (const nlohmann::json::exception& e) {

@@ -1,9 +1,13 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
 // Recording a character's poses and baking them to an animated .glb.
+#include <cmath>
+#include <fstream>
+#include <glm/gtc/type_ptr.hpp>
 #include <memory>
 #include <new>
 #include <string>
+#include <vector>
 
 #include "c_api_checks.h"
 #include "enliven/animation/gltf_io.h"
@@ -87,30 +91,89 @@ enl_result enl_recorder_get_frame_count(const enl_recorder* recorder, uint32_t* 
   });
 }
 
+namespace {
+
+// The recorder's bake as enl_recorder_write_glb writes it, in memory; `recorded` says
+// whether the file's last animation is the recording.
+enl_result BakeToMemory(const enl_recorder* recorder, const char* fn, std::vector<uint8_t>* out,
+                        bool* recorded) {
+  const auto& rig = recorder->rig->rig;
+  // The built-in rig carries its own mesh; a rig read from a file is baked back onto that
+  // file, so the user watches the recording on their own character.
+  if (!rig.mesh() && rig.source().path.empty())
+    return Fail(ENL_ERROR_UNSUPPORTED,
+                "%s: rig '%s' carries no mesh and was not loaded from a file, so there is "
+                "no model to bake onto",
+                fn, rig.name().c_str());
+  std::string error;
+  const bool written =
+      rig.mesh() ? enliven::animation::WriteGlbMemory(rig, &recorder->recording, out, &error)
+                 : enliven::animation::WriteAnimatedSourceGlbMemory(rig, recorder->recording,
+                                                                    out, &error, recorded);
+  if (!written) return Fail(ENL_ERROR_IO, "%s: %s", fn, error.c_str());
+  // The built-in rig's file holds one animation, the recording, when there are frames.
+  if (rig.mesh()) *recorded = recorder->recording.frame_count() > 0;
+  return ENL_OK;
+}
+
+enl_result WriteBytes(const std::vector<uint8_t>& bytes, const char* path, const char* fn) {
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  if (file)
+    file.write(reinterpret_cast<const char*>(bytes.data()),
+               static_cast<std::streamsize>(bytes.size()));
+  if (!file) return Fail(ENL_ERROR_IO, "%s: cannot write '%s'", fn, path);
+  return ENL_OK;
+}
+
+}  // namespace
+
 enl_result enl_recorder_write_glb(const enl_recorder* recorder, const char* path) {
   return enliven::bridge::Guarded("enl_recorder_write_glb", [&]() -> enl_result {
     constexpr const char* fn = "enl_recorder_write_glb";
     ENL_TRY(CheckPointer(recorder, "recorder", fn));
     ENL_TRY(CheckPointer(path, "path", fn));
-    const auto& rig = recorder->rig->rig;
-    // The built-in rig carries its own mesh; a rig read from a file is baked back onto that
-    // file, so the user watches the recording on their own character.
-    if (!rig.mesh() && rig.source().path.empty())
-      return Fail(ENL_ERROR_UNSUPPORTED,
-                  "%s: rig '%s' carries no mesh and was not loaded from a file, so there is "
-                  "no model to bake onto",
-                  fn, rig.name().c_str());
     try {
-      std::string error;
-      const bool written =
-          rig.mesh()
-              ? enliven::animation::WriteGlbFile(rig, &recorder->recording, path, &error)
-              : enliven::animation::WriteAnimatedSourceGlb(rig, recorder->recording, path, &error);
-      if (!written) return Fail(ENL_ERROR_IO, "%s: %s", fn, error.c_str());
+      std::vector<uint8_t> bytes;
+      bool recorded = false;
+      ENL_TRY(BakeToMemory(recorder, fn, &bytes, &recorded));
+      return WriteBytes(bytes, path, fn);
     } catch (const std::bad_alloc&) {
       return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
     }
-    return ENL_OK;
+  });
+}
+
+enl_result enl_recorder_write_scene_glb(const enl_recorder* const* recorders, uint32_t count,
+                                        const char* const* names, const float* world_matrices,
+                                        const char* path) {
+  return enliven::bridge::Guarded("enl_recorder_write_scene_glb", [&]() -> enl_result {
+    constexpr const char* fn = "enl_recorder_write_scene_glb";
+    ENL_TRY(CheckPointer(recorders, "recorders", fn));
+    ENL_TRY(CheckPointer(path, "path", fn));
+    if (count == 0) return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: count is 0", fn);
+    for (uint32_t i = 0; i < count; ++i)
+      if (!recorders[i]) return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: recorders[%u] is NULL", fn, i);
+    if (world_matrices)
+      for (uint32_t k = 0; k < 16u * count; ++k)
+        if (!std::isfinite(world_matrices[k]))
+          return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: world_matrices[%u] is not finite", fn, k);
+    try {
+      std::vector<std::vector<uint8_t>> files(count);
+      std::vector<enliven::animation::SceneCharacter> scene(count);
+      for (uint32_t i = 0; i < count; ++i) {
+        ENL_TRY(BakeToMemory(recorders[i], fn, &files[i], &scene[i].recorded_animation));
+        scene[i].glb = files[i];
+        scene[i].name = names && names[i] ? names[i] : "character " + std::to_string(i);
+        if (world_matrices) scene[i].world = glm::make_mat4(world_matrices + 16u * i);
+      }
+      std::vector<uint8_t> bytes;
+      std::string error;
+      if (!enliven::animation::WriteSceneGlbMemory(scene, &bytes, &error))
+        return Fail(ENL_ERROR_IO, "%s: %s", fn, error.c_str());
+      return WriteBytes(bytes, path, fn);
+    } catch (const std::bad_alloc&) {
+      return Fail(ENL_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
+    }
   });
 }
 

@@ -25,10 +25,11 @@ struct BakeOptions {
   float look_yaw_deg = 0.0f;          // a target this far to the character's left
   bool look = false;
   std::string scenario;  // bake this scenario's characters instead
+  bool each = false;     // one file per character instead of one scene
   std::string assets;
 };
 
-// OUT.glb for one character; OUT_ID.glb for each of several.
+// With --each: OUT.glb for one character; OUT_ID.glb for each of several.
 std::string OutputFor(const std::string& out, const std::string& id, size_t count) {
   if (count == 1) return out;
   std::filesystem::path p(out);
@@ -61,7 +62,7 @@ int BakeScenario(const BakeOptions& b) {
   };
   scenario::RunResult run;
   int status = 0;
-  auto write_all = [&]() {
+  auto write_each = [&]() {
     for (size_t i = 0; i < recorders.size(); ++i) {
       if (!recorders[i]) continue;
       const std::string out = OutputFor(b.out, s.characters[i].id, recorders.size());
@@ -75,9 +76,34 @@ int BakeScenario(const BakeOptions& b) {
       }
     }
   };
+  // One scene: every character under its id, placed where the run's first frame had it
+  // (a later `place` event moves the character in the run, not in the file).
+  auto write_scene = [&]() {
+    std::vector<const char*> names;
+    std::vector<float> world;
+    for (size_t i = 0; i < recorders.size(); ++i) {
+      names.push_back(s.characters[i].id.c_str());
+      const auto& frames = run.trace.characters[i].frames;
+      const float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+      const float* m = frames.empty() ? identity : frames.front().world;
+      world.insert(world.end(), m, m + 16);
+    }
+    if (enl_recorder_write_scene_glb(recorders.data(), static_cast<uint32_t>(recorders.size()),
+                                     names.data(), world.data(), b.out.c_str()) != ENL_OK) {
+      std::fprintf(stderr, "enliven: bake: %s\n", enl_last_error());
+      status = 1;
+      return;
+    }
+    uint32_t n = 0;
+    enl_recorder_get_frame_count(recorders[0], &n);
+    std::printf("wrote %s: %zu characters, %u frames\n", b.out.c_str(), recorders.size(), n);
+  };
   // Recorders are written and destroyed while the run's context is still alive.
   options.on_finish = [&](enl_context*, const std::vector<enl_character>&) {
-    if (!recording_failed) write_all();
+    if (!recording_failed) {
+      if (b.each || recorders.size() == 1) write_each();
+      else write_scene();
+    }
     for (enl_recorder* r : recorders) enl_recorder_destroy(r);
     recorders.clear();
   };
@@ -157,8 +183,9 @@ Command AddBakeCommand(CLI::App& app) {
   CLI::App* b = app.add_subcommand("bake", "Run an idle on the model and write it back as an animation");
   b->add_option("model", rig->model, "The .gltf, .glb or .vrm file ('builtin' for the built-in character)");
   b->add_option("--scenario", bake->scenario,
-                "Bake this scenario's characters instead (one .glb each: OUT_ID.glb when several)")
+                "Bake this scenario's characters instead: one .glb holding them all, placed")
       ->check(CLI::ExistingFile);
+  b->add_flag("--each", bake->each, "With --scenario: one .glb per character (OUT_ID.glb) instead");
   AddAssetsOption(b, &bake->assets);
   b->add_option("--mapping", rig->mapping, "A mapping file");
   b->add_option("-o,--out", bake->out, "The .glb to write")->capture_default_str();

@@ -4,6 +4,7 @@
 // user's own model comes back with the recorded animation added.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -103,6 +104,103 @@ TEST(BakeFileRig, RobotExpressiveThroughTheCApi) {
   ASSERT_TRUE(ErrorCodes(out, &output_codes));
   for (const std::string& code : output_codes)
     EXPECT_TRUE(input_codes.count(code)) << "the bake added validator error " << code;
+}
+
+// A scene: the built-in character twice and the three real humanoids in one .glb, each
+// under a node of its own at its world placement, all their recordings in one animation.
+TEST(BakeScene, EveryCharacterInOneFilePlacedAndAnimated) {
+  ENLIVEN_ASSETS(dir);
+  const std::vector<std::string> models = {
+      "builtin", "builtin", enliven::test::Asset(dir, "RobotExpressive/RobotExpressive.glb").string(),
+      enliven::test::Asset(dir, "Godette_vrm/Godette_vrm_v4.vrm").string(),
+      enliven::test::Asset(dir, "debug_robot_vrm/debug_robot.vrm").string()};
+  const char* names[] = {"a", "b", "robot", "godette", "debug_robot"};
+  const size_t n = models.size();
+  enl_context_desc desc{};
+  enl_context* context = nullptr;
+  ASSERT_EQ(enl_context_create(&desc, &context), ENL_OK) << enl_last_error();
+  std::vector<enl_recorder*> recorders;
+  std::vector<float> world;
+  for (size_t i = 0; i < n; ++i) {
+    enl_rig rig{};
+    ASSERT_EQ(models[i] == "builtin" ? enl_rig_create_builtin(context, &rig)
+                                     : enl_rig_create_from_file(context, models[i].c_str(), &rig),
+              ENL_OK)
+        << enl_last_error();
+    enl_character_desc cd{};
+    cd.rig = rig;
+    cd.seed = 11 + i;
+    enl_character c{};
+    ASSERT_EQ(enl_character_create(context, &cd, &c), ENL_OK) << enl_last_error();
+    const float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 2.0f * static_cast<float>(i), 0, -1, 1};
+    world.insert(world.end(), m, m + 16);
+    enl_recorder* r = nullptr;
+    ASSERT_EQ(enl_recorder_create(context, c, &r), ENL_OK) << enl_last_error();
+    recorders.push_back(r);
+  }
+  for (int f = 0; f < 30; ++f) {
+    ASSERT_EQ(enl_context_update(context, 1.0f / 30.0f), ENL_OK) << enl_last_error();
+    for (enl_recorder* r : recorders) ASSERT_EQ(enl_recorder_capture(r), ENL_OK) << enl_last_error();
+  }
+  const fs::path out_dir(ENLIVEN_TEST_OUTPUT_DIR);
+  const std::string out = (out_dir / "bake_scene.glb").string();
+  ASSERT_EQ(enl_recorder_write_scene_glb(recorders.data(), static_cast<uint32_t>(n), names,
+                                         world.data(), out.c_str()),
+            ENL_OK)
+      << enl_last_error();
+  // Each alone, to compare with.
+  size_t channels_alone = 0, views_alone = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const std::string one = (out_dir / ("bake_scene_" + std::string(names[i]) + ".glb")).string();
+    ASSERT_EQ(enl_recorder_write_glb(recorders[i], one.c_str()), ENL_OK) << enl_last_error();
+    const json alone = GlbJson(one);
+    channels_alone += alone["animations"].back()["channels"].size();
+    views_alone += alone["bufferViews"].size();
+  }
+  EXPECT_EQ(enl_recorder_write_scene_glb(recorders.data(), 0, names, nullptr, out.c_str()),
+            ENL_ERROR_INVALID_ARGUMENT);
+  for (enl_recorder* r : recorders) enl_recorder_destroy(r);
+  enl_context_destroy(context);
+
+  const json scene = GlbJson(out);
+  ASSERT_TRUE(scene.is_object());
+  const json& roots = scene["scenes"][0]["nodes"];
+  ASSERT_EQ(roots.size(), n);
+  std::vector<size_t> parent(scene["nodes"].size(), SIZE_MAX);
+  for (size_t k = 0; k < scene["nodes"].size(); ++k)
+    for (const json& c : scene["nodes"][k].value("children", json::array())) parent[c.get<size_t>()] = k;
+  for (size_t i = 0; i < n; ++i) {
+    const json& root = scene["nodes"][roots[i].get<size_t>()];
+    EXPECT_EQ(root["name"], names[i]);
+    EXPECT_FLOAT_EQ(root["matrix"][12].get<float>(), 2.0f * static_cast<float>(i)) << names[i];
+  }
+  // One animation plays every character: all the recordings' channels, and each
+  // character's reach only its own nodes; RobotExpressive's 14 clips are kept beside it.
+  const json& animations = scene["animations"];
+  ASSERT_EQ(animations.size(), 15u);
+  const json& enliven = animations.back();
+  EXPECT_EQ(enliven["name"], "Enliven");
+  EXPECT_EQ(enliven["channels"].size(), channels_alone);
+  std::set<size_t> animated_roots;
+  for (const json& c : enliven["channels"]) {
+    size_t k = c["target"]["node"].get<size_t>();
+    while (parent[k] != SIZE_MAX) k = parent[k];
+    animated_roots.insert(k);
+  }
+  EXPECT_EQ(animated_roots.size(), n) << "every character is animated";
+  // The two built-in characters share their mesh's data.
+  EXPECT_LT(scene["bufferViews"].size(), views_alone);
+  EXPECT_FALSE(scene.contains("extensions")) << "VRM's one-avatar extensions are left out";
+
+  std::set<std::string> allowed, codes;
+  for (size_t i = 2; i < n; ++i) {
+    std::set<std::string> source;
+    if (!ErrorCodes(models[i], &source)) GTEST_SKIP() << "wrote " << out << "; no validator";
+    allowed.insert(source.begin(), source.end());
+  }
+  ASSERT_TRUE(ErrorCodes(out, &codes));
+  for (const std::string& code : codes)
+    EXPECT_TRUE(allowed.count(code)) << "the scene added validator error " << code;
 }
 
 }  // namespace

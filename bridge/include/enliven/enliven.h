@@ -1052,6 +1052,22 @@ ENL_API enl_result enl_recorder_get_frame_count(const enl_recorder* recorder,
  *   the rig, the output cannot be written), ENL_ERROR_OUT_OF_MEMORY. */
 ENL_API enl_result enl_recorder_write_glb(const enl_recorder* recorder, const char* path);
 
+/** Writes several recordings into one animated binary glTF scene at `path`: each
+ * recorder's model, as enl_recorder_write_glb() writes it, hangs under a node of its own
+ * named `names[i]` (NULL names, or a NULL entry: "character I") whose matrix is
+ * `world_matrices[16 * i ...]` (column-major, world space, as
+ * enl_character_set_world_transform() takes; NULL: every one at the origin), and the
+ * recordings become one animation, "Enliven", so that every character plays at once (the
+ * models' own animations are kept beside it). Document-level extensions (VRM, VRMC_vrm:
+ * one avatar's humanoid and expressions) are left out of the scene. Allocates and reads
+ * the source files as enl_recorder_write_glb() does.
+ * @param recorders `count` (>= 1) recorders, none NULL.
+ * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (NULL, count 0, a non-finite matrix),
+ *   ENL_ERROR_UNSUPPORTED, ENL_ERROR_IO, ENL_ERROR_OUT_OF_MEMORY, as enl_recorder_write_glb(). */
+ENL_API enl_result enl_recorder_write_scene_glb(const enl_recorder* const* recorders,
+                                                uint32_t count, const char* const* names,
+                                                const float* world_matrices, const char* path);
+
 /** Destroys a recorder. NULL is a no-op. Destroy recorders before their context. */
 ENL_API void enl_recorder_destroy(enl_recorder* recorder);
 

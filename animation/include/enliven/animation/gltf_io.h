@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
+
 #include "enliven/animation/recording.h"
 #include "enliven/animation/rig.h"
 
@@ -64,9 +66,34 @@ bool WriteGlbMemory(const Rig& rig, const Recording* recording, std::vector<uint
 /// nothing to animate, the model is written without an animation.
 /// Returns false with a message on any failure (unreadable source, a source that no longer
 /// matches the rig, an invalid recording); never throws.
+/// `added_animation`, when non-null, says whether the animation was added (it is then the
+/// file's last).
 bool WriteAnimatedSourceGlb(const Rig& rig, const Recording& recording,
                             const std::string& out_path, std::string* error);
 bool WriteAnimatedSourceGlbMemory(const Rig& rig, const Recording& recording,
-                                  std::vector<uint8_t>* out, std::string* error);
+                                  std::vector<uint8_t>* out, std::string* error,
+                                  bool* added_animation = nullptr);
+
+/// One character of a scene: its animated binary glTF (as the writers above make it), the
+/// name of the node that places it, and where.
+struct SceneCharacter {
+  std::span<const uint8_t> glb;
+  std::string name;
+  glm::mat4 world{1.0f};            ///< The character's root in the scene (world space).
+  bool recorded_animation = false;  ///< The file's last animation is its recording.
+};
+
+/// Writes several characters into one binary glTF scene: each file's nodes, meshes,
+/// materials, textures, skins and animations are appended (every index shifted), its scene's
+/// roots hang under a node named after the character carrying `world` as its matrix, and the
+/// recorded animations become one, "Enliven", so that every character plays at once; the
+/// files' other animations are kept as they were. The BIN chunks join into one, identical
+/// buffer views (one model's mesh in several characters) stored once. Document-level
+/// extensions (VRM, VRMC_vrm: one avatar's humanoid and expressions) are left out, and
+/// extensionsUsed keeps the names still used. Returns false with a message; never throws.
+bool WriteSceneGlbMemory(std::span<const SceneCharacter> characters, std::vector<uint8_t>* out,
+                         std::string* error);
+bool WriteSceneGlbFile(std::span<const SceneCharacter> characters, const std::string& path,
+                       std::string* error);
 
 }  // namespace enliven::animation
