@@ -185,7 +185,10 @@ if(TARGET enliven_cli)
   set_tests_properties(cli.trace_writes_csv PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*blink_request.csv: 1201 frames, 2 columns")
   add_test(NAME cli.bake_scenario COMMAND enliven_cli bake --scenario "${CMAKE_CURRENT_SOURCE_DIR}/scenarios/two_npcs_talking.json"
     -o "${CMAKE_CURRENT_BINARY_DIR}/output/talking.glb")
-  set_tests_properties(cli.bake_scenario PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*talking_a.glb: a, [0-9]+ frames.*talking_b.glb: b")
+  set_tests_properties(cli.bake_scenario PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*talking.glb: 2 characters, [0-9]+ frames")
+  add_test(NAME cli.bake_scenario_each COMMAND enliven_cli bake --scenario "${CMAKE_CURRENT_SOURCE_DIR}/scenarios/two_npcs_talking.json"
+    -o "${CMAKE_CURRENT_BINARY_DIR}/output/talking.glb" --each)
+  set_tests_properties(cli.bake_scenario_each PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*talking_a.glb: a, [0-9]+ frames.*talking_b.glb: b")
 endif()
 
 # The soak (docs/testing.md, "Soak"; issue 12): a seeded random game-AI script through the
