@@ -167,6 +167,26 @@ if(TARGET enliven_cli)
     add_test(NAME scenario.${_name} COMMAND enliven_cli scenario "${_file}" --assets "${ENLIVEN_ASSETS_DIR}")
     set_tests_properties(scenario.${_name} PROPERTIES SKIP_RETURN_CODE 77)
   endforeach()
+  # The demo scenes (demos/scenes, docs/scenarios.md "Scenes") hold expectations too: what a
+  # viewer of each would notice. They are on the real models, so they skip without them.
+  file(GLOB _scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/demos/scenes/*.json)
+  foreach(_file ${_scenes})
+    get_filename_component(_name ${_file} NAME_WE)
+    add_test(NAME scene.${_name} COMMAND enliven_cli scenario "${_file}" --assets "${ENLIVEN_ASSETS_DIR}")
+    set_tests_properties(scene.${_name} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+  # Each of the first two scenes bakes into one .glb holding all its characters, which the
+  # validator accepts with no error but RobotExpressive's own (ACCESSOR_WEIGHTS_NON_NORMALIZED,
+  # in the source model). The crowd's file is 170 MB: validated by hand (docs/scenarios.md).
+  if(ENLIVEN_HAVE_VALIDATOR AND ENLIVEN_ASSETS_DIR)
+    foreach(_name tavern guard_post)
+      set(_glb "${CMAKE_CURRENT_BINARY_DIR}/output/scene_${_name}.glb")
+      add_test(NAME scene.${_name}.bake_passes_gltf_validator
+        COMMAND sh -c "\"$<TARGET_FILE:enliven_cli>\" bake --scenario \"${PROJECT_SOURCE_DIR}/demos/scenes/${_name}.json\" --assets \"${ENLIVEN_ASSETS_DIR}\" -o \"${_glb}\" && \"${ENLIVEN_NODE_EXECUTABLE}\" \"${ENLIVEN_GLTF_VALIDATOR_SCRIPT}\" --modules \"${ENLIVEN_GLTF_VALIDATOR_MODULES}\" --json \"${_glb}\"")
+      set_tests_properties(scene.${_name}.bake_passes_gltf_validator PROPERTIES
+        PASS_REGULAR_EXPRESSION "wrote [^\n]*: [0-9]+ characters, [0-9]+ frames\n.*\"errorCodes\":\\[(\"ACCESSOR_WEIGHTS_NON_NORMALIZED\")?\\]")
+    endforeach()
+  endif()
   # The runner fails what fails: a scenario whose expectations cannot hold exits non-zero
   # and says what it measured.
   set(_impossible "${CMAKE_CURRENT_SOURCE_DIR}/scenario/data/impossible.json")
