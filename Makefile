@@ -1,7 +1,10 @@
 # SPDX-FileCopyrightText: 2026 Enliven contributors
 # SPDX-License-Identifier: MIT
 # The two commands of the README. Each installs what is missing, configures and builds.
-#   make demo   run the demo on the built-in character (writes build/demo/)
+#   make demo   the first demo scene (demos/scenes/tavern.json, on the models of ASSETS_DIR):
+#               its expectations, then build/demo/tavern.glb (every character in one
+#               animated file), tavern.csv and tavern.svg (a plot)
+#   make demo-builtin  the older demo on the built-in character alone (writes build/demo/)
 #   make test   build everything and run every test
 #   make fuzz   build the libFuzzer targets (Clang) in build-fuzz/ and run each for
 #               FUZZ_SECONDS (default 60) on its corpus
@@ -20,9 +23,26 @@ FUZZ_SECONDS ?= 60
 # FUZZ_RUNS=N: N inputs per target with a fixed seed instead (CI's reproducible smoke).
 FUZZ_RUNS ?=
 
-.PHONY: demo test build-demo build-test bench fuzz sanitize soak build-soak clean
+.PHONY: demo demo-builtin test build-demo build-test bench fuzz sanitize soak build-soak clean
+
+DEMO_SCENE ?= demos/scenes/tavern.json
+DEMO_DIR = $(BUILD_DIR)/demo
+DEMO_NAME = $(basename $(notdir $(DEMO_SCENE)))
+ENLIVEN = $(BUILD_DIR)/bridge/enliven
+# What the plot shows of the tavern: the barkeep's lids, the patrons' gaze on each other and
+# their turns, the soldier's pain index, the nervous one's eyes, the drinker's head.
+DEMO_COLUMNS ?= barkeep.eyelid_closure,patron_a.gaze_target_error_deg,patron_b.gaze_target_error_deg,patron_a.input.conversation,patron_b.input.conversation,soldier.pspi,nervous.eye_yaw_deg[left],drinker.head_yaw_deg,server.eyelid_closure
 
 demo: build-demo
+	@test -n "$(ASSETS_DIR)" || { echo "make demo: the scenes use the third-party models of ../shared/assets;" \
+	  "give ASSETS_DIR=<folder> (or run make demo-builtin for the built-in character alone)" >&2; exit 1; }
+	mkdir -p $(DEMO_DIR)
+	$(ENLIVEN) scenario $(DEMO_SCENE) --assets "$(ASSETS_DIR)"
+	$(ENLIVEN) bake --scenario $(DEMO_SCENE) --assets "$(ASSETS_DIR)" -o $(DEMO_DIR)/$(DEMO_NAME).glb
+	$(ENLIVEN) trace $(DEMO_SCENE) --assets "$(ASSETS_DIR)" -o $(DEMO_DIR)/$(DEMO_NAME).csv \
+	  --columns '$(DEMO_COLUMNS)' --plot $(DEMO_DIR)/$(DEMO_NAME).svg
+
+demo-builtin: build-demo
 	$(BUILD_DIR)/demos/enliven_demo --out-dir $(BUILD_DIR)/demo
 
 test: build-test
@@ -34,7 +54,7 @@ bench: build-test
 build-demo:
 	BUILD_DIR=$(BUILD_DIR) scripts/install-deps.sh runtime
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DENLIVEN_BUILD_TESTS=OFF -DENLIVEN_BUILD_BENCHMARKS=OFF
-	cmake --build $(BUILD_DIR) --target enliven_demo -j $(JOBS)
+	cmake --build $(BUILD_DIR) --target enliven_demo enliven_cli -j $(JOBS)
 
 build-test:
 	BUILD_DIR=$(BUILD_DIR) scripts/install-deps.sh test
