@@ -78,8 +78,8 @@ void Shift(Json& object, const char* key, size_t by) {
 
 // Where one file's indices land in the merged document.
 struct Offsets {
-  size_t nodes = 0, meshes = 0, materials = 0, textures = 0, images = 0,
-         samplers = 0, skins = 0, cameras = 0;
+  size_t nodes = 0, meshes = 0, materials = 0, textures = 0, images = 0, samplers = 0, skins = 0,
+         cameras = 0;
   std::vector<size_t> view;         // old buffer view index -> new (shared ones repeat)
   std::vector<size_t> accessor;     // old accessor index -> new (shared ones repeat)
   std::vector<size_t> buffer;       // old buffer index -> new
@@ -103,8 +103,7 @@ void ShiftTextureInfos(Json& value, size_t by) {
 
 void RepointBuffer(Json& ref, const Offsets& o) {
   const auto it = ref.find("buffer");
-  if (it == ref.end() || !it->is_number_unsigned() || it->get<size_t>() >= o.buffer.size())
-    return;
+  if (it == ref.end() || !it->is_number_unsigned() || it->get<size_t>() >= o.buffer.size()) return;
   const size_t old = it->get<size_t>();
   *it = o.buffer[old];
   if (o.buffer_base[old] != 0)
@@ -121,7 +120,8 @@ void MapView(Json& object, const Offsets& o) {
 
 size_t MappedAccessor(const Json& index, const Offsets& o) {
   const size_t i = index.get<size_t>();
-  if (i >= o.accessor.size()) throw SceneError("accessor " + std::to_string(i) + " is not in the file");
+  if (i >= o.accessor.size())
+    throw SceneError("accessor " + std::to_string(i) + " is not in the file");
   return o.accessor[i];
 }
 
@@ -139,7 +139,8 @@ void ShiftReferences(Json& doc, const Offsets& o) {
     for (Json& texture : doc["textures"]) {
       Shift(texture, "source", o.images);
       Shift(texture, "sampler", o.samplers);
-      if (texture.is_object() && texture.contains("extensions") && texture["extensions"].is_object())
+      if (texture.is_object() && texture.contains("extensions") &&
+          texture["extensions"].is_object())
         for (Json& ext : texture["extensions"]) Shift(ext, "source", o.images);
     }
   if (Count(doc, "materials"))
@@ -217,9 +218,10 @@ std::vector<uint8_t> Merge(std::span<const SceneCharacter> characters) {
   Json out{{"asset", {{"version", "2.0"}, {"generator", "Enliven scene"}}}};
   std::vector<uint8_t> bin;
   Json roots = Json::array();
-  Json recorded = Json{{"name", "Enliven"}, {"channels", Json::array()}, {"samplers", Json::array()}};
+  Json recorded =
+      Json{{"name", "Enliven"}, {"channels", Json::array()}, {"samplers", Json::array()}};
   std::set<std::string> used, required;
-  std::unordered_map<std::string, size_t> view_by_content;  // bytes|stride|target -> view
+  std::unordered_map<std::string, size_t> view_by_content;   // bytes|stride|target -> view
   std::unordered_map<std::string, size_t> accessor_by_json;  // its JSON, views mapped -> accessor
   for (size_t c = 0; c < characters.size(); ++c) {
     const SceneCharacter& character = characters[c];
@@ -249,7 +251,8 @@ std::vector<uint8_t> Merge(std::span<const SceneCharacter> characters) {
     bool per_view = from_bin;
     for (size_t v = 0; v < views; ++v) {
       const Json& view = doc["bufferViews"][v];
-      if (!view.is_object()) throw SceneError("buffer view " + std::to_string(v) + " is not an object");
+      if (!view.is_object())
+        throw SceneError("buffer view " + std::to_string(v) + " is not an object");
       if (view.contains("extensions") && view["extensions"].contains("EXT_meshopt_compression"))
         per_view = false;
     }
@@ -283,8 +286,10 @@ std::vector<uint8_t> Merge(std::span<const SceneCharacter> characters) {
         if (offset > part.bin.size() || length > part.bin.size() - offset)
           throw SceneError("buffer view " + std::to_string(v) + " runs past the BIN chunk");
         std::string key(reinterpret_cast<const char*>(part.bin.data() + offset), length);
-        key += '|' + view.value("byteStride", Json(0)).dump() + '|' + view.value("target", Json(0)).dump();
-        const auto [it, added] = view_by_content.try_emplace(std::move(key), Count(out, "bufferViews"));
+        key += '|' + view.value("byteStride", Json(0)).dump() + '|' +
+               view.value("target", Json(0)).dump();
+        const auto [it, added] =
+            view_by_content.try_emplace(std::move(key), Count(out, "bufferViews"));
         // Shared only between files: two views of one file with the same bytes may be read
         // by different accessors, and a view shared by vertex accessors would need a stride.
         if (!added && shared_here.insert(it->second).second) {
@@ -312,7 +317,8 @@ std::vector<uint8_t> Merge(std::span<const SceneCharacter> characters) {
         MapView(accessor["sparse"]["indices"], o);
         MapView(accessor["sparse"]["values"], o);
       }
-      const auto [it, added] = accessor_by_json.try_emplace(accessor.dump(), Count(out, "accessors"));
+      const auto [it, added] =
+          accessor_by_json.try_emplace(accessor.dump(), Count(out, "accessors"));
       o.accessor.push_back(it->second);
       if (added) ArrayOf(out, "accessors").push_back(std::move(accessor));
     }
@@ -328,14 +334,15 @@ std::vector<uint8_t> Merge(std::span<const SceneCharacter> characters) {
     Json children = Json::array();
     const size_t scene = doc.value("scene", size_t{0});
     if (scene < Count(doc, "scenes") && Count(doc["scenes"][scene], "nodes")) {
-      for (const Json& n : doc["scenes"][scene]["nodes"]) children.push_back(n.get<size_t>() + o.nodes);
+      for (const Json& n : doc["scenes"][scene]["nodes"])
+        children.push_back(n.get<size_t>() + o.nodes);
     } else {
       throw SceneError("character '" + character.name + "': its file has no scene to place");
     }
     root["children"] = std::move(children);
 
-    for (const char* key : {"nodes", "meshes", "materials", "textures", "images",
-                            "samplers", "skins", "cameras"})
+    for (const char* key :
+         {"nodes", "meshes", "materials", "textures", "images", "samplers", "skins", "cameras"})
       if (Count(doc, key))
         for (Json& item : doc[key]) ArrayOf(out, key).push_back(std::move(item));
     const size_t animations = Count(doc, "animations");

@@ -108,8 +108,8 @@ enl_result BakeToMemory(const enl_recorder* recorder, const char* fn, std::vecto
   std::string error;
   const bool written =
       rig.mesh() ? enliven::animation::WriteGlbMemory(rig, &recorder->recording, out, &error)
-                 : enliven::animation::WriteAnimatedSourceGlbMemory(rig, recorder->recording,
-                                                                    out, &error, recorded);
+                 : enliven::animation::WriteAnimatedSourceGlbMemory(rig, recorder->recording, out,
+                                                                    &error, recorded);
   if (!written) return Fail(ENL_ERROR_IO, "%s: %s", fn, error.c_str());
   // The built-in rig's file holds one animation, the recording, when there are frames.
   if (rig.mesh()) *recorded = recorder->recording.frame_count() > 0;
@@ -152,7 +152,8 @@ enl_result enl_recorder_write_scene_glb(const enl_recorder* const* recorders, ui
     ENL_TRY(CheckPointer(path, "path", fn));
     if (count == 0) return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: count is 0", fn);
     for (uint32_t i = 0; i < count; ++i)
-      if (!recorders[i]) return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: recorders[%u] is NULL", fn, i);
+      if (!recorders[i])
+        return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: recorders[%u] is NULL", fn, i);
     if (world_matrices)
       for (uint32_t k = 0; k < 16u * count; ++k)
         if (!std::isfinite(world_matrices[k]))

@@ -111,7 +111,8 @@ TEST(BakeFileRig, RobotExpressiveThroughTheCApi) {
 TEST(BakeScene, EveryCharacterInOneFilePlacedAndAnimated) {
   ENLIVEN_ASSETS(dir);
   const std::vector<std::string> models = {
-      "builtin", "builtin", enliven::test::Asset(dir, "RobotExpressive/RobotExpressive.glb").string(),
+      "builtin", "builtin",
+      enliven::test::Asset(dir, "RobotExpressive/RobotExpressive.glb").string(),
       enliven::test::Asset(dir, "Godette_vrm/Godette_vrm_v4.vrm").string(),
       enliven::test::Asset(dir, "debug_robot_vrm/debug_robot.vrm").string()};
   const char* names[] = {"a", "b", "robot", "godette", "debug_robot"};
@@ -132,7 +133,8 @@ TEST(BakeScene, EveryCharacterInOneFilePlacedAndAnimated) {
     cd.seed = 11 + i;
     enl_character c{};
     ASSERT_EQ(enl_character_create(context, &cd, &c), ENL_OK) << enl_last_error();
-    const float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 2.0f * static_cast<float>(i), 0, -1, 1};
+    const float m[16] = {1, 0,  0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 2.0f * static_cast<float>(i),
+                         0, -1, 1};
     world.insert(world.end(), m, m + 16);
     enl_recorder* r = nullptr;
     ASSERT_EQ(enl_recorder_create(context, c, &r), ENL_OK) << enl_last_error();
@@ -140,7 +142,8 @@ TEST(BakeScene, EveryCharacterInOneFilePlacedAndAnimated) {
   }
   for (int f = 0; f < 30; ++f) {
     ASSERT_EQ(enl_context_update(context, 1.0f / 30.0f), ENL_OK) << enl_last_error();
-    for (enl_recorder* r : recorders) ASSERT_EQ(enl_recorder_capture(r), ENL_OK) << enl_last_error();
+    for (enl_recorder* r : recorders)
+      ASSERT_EQ(enl_recorder_capture(r), ENL_OK) << enl_last_error();
   }
   const fs::path out_dir(ENLIVEN_TEST_OUTPUT_DIR);
   const std::string out = (out_dir / "bake_scene.glb").string();
@@ -168,7 +171,8 @@ TEST(BakeScene, EveryCharacterInOneFilePlacedAndAnimated) {
   ASSERT_EQ(roots.size(), n);
   std::vector<size_t> parent(scene["nodes"].size(), SIZE_MAX);
   for (size_t k = 0; k < scene["nodes"].size(); ++k)
-    for (const json& c : scene["nodes"][k].value("children", json::array())) parent[c.get<size_t>()] = k;
+    for (const json& c : scene["nodes"][k].value("children", json::array()))
+      parent[c.get<size_t>()] = k;
   for (size_t i = 0; i < n; ++i) {
     const json& root = scene["nodes"][roots[i].get<size_t>()];
     EXPECT_EQ(root["name"], names[i]);

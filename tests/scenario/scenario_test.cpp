@@ -222,6 +222,29 @@ TEST(ScenarioFormat, EverySuiteFileParses) {
   EXPECT_GE(files, 30);
 }
 
+// Every demo scene parses, has expectations, holds several characters and is in
+// docs/scenarios.md's "Scenes" table.
+TEST(ScenarioFormat, EveryDemoSceneParses) {
+  const std::string doc = ReadAll(ENLIVEN_SOURCE_DIR "/docs/scenarios.md");
+  const size_t scenes = doc.find("## Scenes");
+  ASSERT_NE(scenes, std::string::npos);
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(ENLIVEN_SOURCE_DIR "/demos/scenes")) {
+    if (entry.path().extension() != ".json") continue;
+    ++files;
+    Scenario s;
+    ScenarioError e;
+    ASSERT_TRUE(LoadScenarioFile(entry.path().string(), ParseOptions{"/assets"}, &s, &e))
+        << FormatScenarioError(e);
+    EXPECT_FALSE(s.expectations.empty()) << entry.path();
+    EXPECT_GE(s.characters.size(), 3u) << entry.path();
+    const std::string quoted = "`" + entry.path().filename().string() + "`";
+    EXPECT_NE(doc.find(quoted, scenes), std::string::npos)
+        << entry.path() << " is not in docs/scenarios.md's Scenes table";
+  }
+  EXPECT_GE(files, 3);
+}
+
 // docs/scenarios.md's tables are `enliven scenario --list-measures`: every measure and
 // invariant the parser knows is documented there.
 TEST(ScenarioFormat, EveryMeasureIsDocumented) {
