@@ -238,7 +238,8 @@ TEST(ScenarioFormat, EveryDemoSceneParses) {
         << FormatScenarioError(e);
     EXPECT_FALSE(s.expectations.empty()) << entry.path();
     EXPECT_GE(s.characters.size(), 3u) << entry.path();
-    const std::string quoted = "`" + entry.path().filename().string() + "`";
+    // (append, not "`" + string: GCC 12's -Wrestrict misfires on the latter)
+    const std::string quoted = std::string("`").append(entry.path().filename().string()).append("`");
     EXPECT_NE(doc.find(quoted, scenes), std::string::npos)
         << entry.path() << " is not in docs/scenarios.md's Scenes table";
   }
