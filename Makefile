@@ -6,7 +6,8 @@
 #               animated file), tavern.csv and tavern.svg (a plot)
 #   make demo-builtin  the older demo on the built-in character alone (writes build/demo/)
 #   make test   build everything and run every test
-#   make viewer the live viewer on SCENE (default: two NPCs talking); prints its URL
+#   make viewer the live viewer on SCENE (default: the tavern scene, or two built-in NPCs
+#               talking without ASSETS_DIR); prints its URL
 #   make fuzz   build the libFuzzer targets (Clang) in build-fuzz/ and run each for
 #               FUZZ_SECONDS (default 60) on its corpus
 #   make sanitize  every test under ASan+UBSan (build-asan/), the threaded ones under TSan
@@ -51,7 +52,8 @@ test: build-test
 
 # The live viewer (docs/watch_it.md): the scene's characters computed live by Enliven,
 # shown by a three.js page at the URL it prints. PORT=0 picks a free port.
-SCENE ?= tests/scenarios/two_npcs_talking.json
+# The first demo scene on the real models when they are there, else two built-in NPCs.
+SCENE ?= $(if $(ASSETS_DIR),demos/scenes/tavern.json,tests/scenarios/two_npcs_talking.json)
 PORT ?= 8765
 viewer: build-viewer
 	$(BUILD_DIR)/demos/viewer/enliven_viewer $(SCENE) --assets "$(ASSETS_DIR)" --port $(PORT)
