@@ -6,7 +6,6 @@
 // alignment, GLB padding) is then decided here, in one place, and the bytes are deterministic.
 #include <bit>
 #include <cmath>
-#include <fstream>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -514,16 +513,7 @@ bool WriteGlbMemory(const Rig& rig, const Recording* recording, std::vector<uint
 bool WriteGlbFile(const Rig& rig, const Recording* recording, const std::string& path,
                   std::string* error) {
   std::vector<uint8_t> bytes;
-  if (!WriteGlbMemory(rig, recording, &bytes, error)) return false;
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (file)
-    file.write(reinterpret_cast<const char*>(bytes.data()),
-               static_cast<std::streamsize>(bytes.size()));
-  if (!file) {
-    if (error) *error = "cannot write '" + path + "'";
-    return false;
-  }
-  return true;
+  return WriteGlbMemory(rig, recording, &bytes, error) && gltf::WriteFileBytes(bytes, path, error);
 }
 
 }  // namespace enliven::animation

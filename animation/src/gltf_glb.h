@@ -7,8 +7,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <fstream>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace enliven::animation::gltf {
@@ -43,6 +45,20 @@ inline std::optional<std::string_view> GlbJsonChunk(std::span<const uint8_t> byt
   const size_t begin = kGlbHeaderSize + kGlbChunkHeaderSize;
   if (length > bytes.size() - begin) return std::nullopt;
   return std::string_view(reinterpret_cast<const char*>(bytes.data() + begin), length);
+}
+
+/// Writes a finished file (a .glb the exporter made in memory) to `path`, replacing it.
+inline bool WriteFileBytes(std::span<const uint8_t> bytes, const std::string& path,
+                           std::string* error) {
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  if (file)
+    file.write(reinterpret_cast<const char*>(bytes.data()),
+               static_cast<std::streamsize>(bytes.size()));
+  if (!file) {
+    if (error) *error = "cannot write '" + path + "'";
+    return false;
+  }
+  return true;
 }
 
 }  // namespace enliven::animation::gltf

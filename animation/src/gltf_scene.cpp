@@ -8,7 +8,6 @@
 // plus the extensions the supported models use: texture infos inside material extensions,
 // KHR_texture_basisu-style texture sources, EXT_meshopt_compression buffers).
 #include <cstring>
-#include <fstream>
 #include <glm/gtc/type_ptr.hpp>
 #include <new>
 #include <nlohmann/json.hpp>
@@ -435,16 +434,7 @@ bool WriteSceneGlbMemory(std::span<const SceneCharacter> characters, std::vector
 bool WriteSceneGlbFile(std::span<const SceneCharacter> characters, const std::string& path,
                        std::string* error) {
   std::vector<uint8_t> bytes;
-  if (!WriteSceneGlbMemory(characters, &bytes, error)) return false;
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (file)
-    file.write(reinterpret_cast<const char*>(bytes.data()),
-               static_cast<std::streamsize>(bytes.size()));
-  if (!file) {
-    if (error) *error = "cannot write '" + path + "'";
-    return false;
-  }
-  return true;
+  return WriteSceneGlbMemory(characters, &bytes, error) && gltf::WriteFileBytes(bytes, path, error);
 }
 
 }  // namespace enliven::animation

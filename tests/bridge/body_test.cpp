@@ -6,12 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <span>
 #include <string>
 #include <vector>
 
-#include "c_api_rig_internal.h"
-#include "enliven/animation/gltf_io.h"
+#include "gltf_text_rig.h"
 #include "support/character_fixture.h"
 
 namespace enliven::test {
@@ -368,17 +366,10 @@ TEST(Breathing, AZeroScaledRootKeepsTheShouldersFiniteAndBreathing) {
  "extensions": {"VRMC_vrm": {"specVersion": "1.0", "humanoid": {"humanBones": {"hips": {"node": 1},
    "spine": {"node": 2}, "chest": {"node": 3}, "leftShoulder": {"node": 4},
    "rightShoulder": {"node": 5}, "head": {"node": 6}}}}}})";
-  animation::RigDesc desc;
-  std::string error;
-  ASSERT_TRUE(animation::LoadRigDescFromGltfMemory(
-      std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(gltf.data()), gltf.size()), &desc,
-      &error))
-      << error;
   enl_context* ctx = nullptr;
   ASSERT_EQ(enl_context_create(nullptr, &ctx), ENL_OK);
-  enl_rig rig{};
-  ASSERT_EQ(bridge::CreateRigFromDesc(ctx, std::move(desc), nullptr, &rig), ENL_OK)
-      << enl_last_error();
+  const enl_rig rig = RigFromGltfText(ctx, gltf);
+  ASSERT_NE(rig.id, 0u);
   enl_character_desc cd{};
   cd.rig = rig;
   cd.seed = 1;

@@ -15,10 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "enliven/animation/gltf_io.h"
 #include "enliven/animation/random.h"
 #include "enliven/animation/saccades.h"
-#include "c_api_rig_internal.h"
+#include "gltf_text_rig.h"
 #include "support/character_fixture.h"
 #include "support/pose_fk.h"
 
@@ -753,17 +752,10 @@ TEST(Gaze, AZeroScaledEyeUnderARotatedHeadKeepsEveryRotationUnit) {
  "extensionsUsed": ["VRMC_vrm"],
  "extensions": {"VRMC_vrm": {"specVersion": "1.0", "humanoid": {"humanBones": {"hips": {"node": 0},
    "head": {"node": 2}, "leftEye": {"node": 3}}}, "lookAt": {"type": "bone"}}}})";
-  animation::RigDesc desc;
-  std::string error;
-  ASSERT_TRUE(animation::LoadRigDescFromGltfMemory(
-      std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(gltf.data()), gltf.size()), &desc,
-      &error))
-      << error;
   enl_context* ctx = nullptr;
   ASSERT_EQ(enl_context_create(nullptr, &ctx), ENL_OK);
-  enl_rig rig{};
-  ASSERT_EQ(bridge::CreateRigFromDesc(ctx, std::move(desc), nullptr, &rig), ENL_OK)
-      << enl_last_error();
+  const enl_rig rig = RigFromGltfText(ctx, gltf);
+  ASSERT_NE(rig.id, 0u);
   enl_character_desc cd{};
   cd.rig = rig;
   cd.seed = 1;
