@@ -85,7 +85,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  using namespace enliven::bridge;
+  using namespace enliven::runtime;
+  using enliven::bridge::CreateRigFromDesc;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   RigMappingDesc mapping;
   MappingError error;
