@@ -510,12 +510,6 @@ bool AddAnimation(const Rig& rig, const Recording& r, Json& doc, Sink& sink) {
   return true;
 }
 
-void AppendU32(std::vector<uint8_t>* out, size_t value) {
-  const auto v = static_cast<uint32_t>(value);
-  for (int shift = 0; shift < 32; shift += 8)
-    out->push_back(static_cast<uint8_t>(v >> shift & 0xFF));
-}
-
 std::vector<uint8_t> Bake(const Rig& rig, const Recording& recording, bool* added_animation) {
   const std::string& path = rig.source().path;
   if (path.empty()) throw BakeError("the rig was not loaded from a file");
@@ -539,28 +533,9 @@ std::vector<uint8_t> Bake(const Rig& rig, const Recording& recording, bool* adde
           "data:application/octet-stream;base64," + Base64Encode(sink.bytes);
   }
 
-  // GLB layout (spec 4.4): header, JSON chunk padded with spaces, BIN chunk padded with
-  // zeros, every chunk a multiple of 4 bytes.
-  std::string text = doc.dump(-1, ' ', false, Json::error_handler_t::replace);
-  while (text.size() % 4 != 0) text.push_back(' ');
-  std::vector<uint8_t>& bin = sink.bytes;
-  while (write_bin && bin.size() % 4 != 0) bin.push_back(0);
-  const size_t total = gltf::kGlbHeaderSize + gltf::kGlbChunkHeaderSize + text.size() +
-                       (write_bin ? gltf::kGlbChunkHeaderSize + bin.size() : 0);
-  if (total > 0xFFFFFFFFu) throw BakeError("the baked file would be larger than 4 GiB");
-  std::vector<uint8_t> out;
-  out.reserve(total);
-  AppendU32(&out, gltf::kGlbMagic);
-  AppendU32(&out, gltf::kGlbVersion);
-  AppendU32(&out, total);
-  AppendU32(&out, text.size());
-  AppendU32(&out, gltf::kGlbChunkJson);
-  out.insert(out.end(), text.begin(), text.end());
-  if (write_bin) {
-    AppendU32(&out, bin.size());
-    AppendU32(&out, gltf::kGlbChunkBin);
-    out.insert(out.end(), bin.begin(), bin.end());
-  }
+  std::vector<uint8_t> out = gltf::AssembleGlb(
+      doc.dump(-1, ' ', false, Json::error_handler_t::replace), std::move(sink.bytes), write_bin);
+  if (out.empty()) throw BakeError("the baked file would be larger than 4 GiB");
   return out;
 }
 

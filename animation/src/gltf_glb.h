@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace enliven::animation::gltf {
 
@@ -45,6 +46,36 @@ inline std::optional<std::string_view> GlbJsonChunk(std::span<const uint8_t> byt
   const size_t begin = kGlbHeaderSize + kGlbChunkHeaderSize;
   if (length > bytes.size() - begin) return std::nullopt;
   return std::string_view(reinterpret_cast<const char*>(bytes.data() + begin), length);
+}
+
+inline void AppendU32(std::vector<uint8_t>* out, size_t value) {
+  const auto v = static_cast<uint32_t>(value);
+  for (int shift = 0; shift < 32; shift += 8) out->push_back(static_cast<uint8_t>(v >> shift & 0xFF));
+}
+
+/// The GLB file (spec 4.4): header, the JSON chunk padded with spaces, and the BIN chunk
+/// padded with zeros when `write_bin`, every chunk a multiple of 4 bytes. Empty when the
+/// file would not fit the container's 32-bit length (the caller says what was too big).
+inline std::vector<uint8_t> AssembleGlb(std::string text, std::vector<uint8_t> bin, bool write_bin) {
+  while (text.size() % 4 != 0) text.push_back(' ');
+  while (write_bin && bin.size() % 4 != 0) bin.push_back(0);
+  const size_t total = kGlbHeaderSize + kGlbChunkHeaderSize + text.size() +
+                       (write_bin ? kGlbChunkHeaderSize + bin.size() : 0);
+  if (total > 0xFFFFFFFFu) return {};
+  std::vector<uint8_t> glb;
+  glb.reserve(total);
+  AppendU32(&glb, kGlbMagic);
+  AppendU32(&glb, kGlbVersion);
+  AppendU32(&glb, total);
+  AppendU32(&glb, text.size());
+  AppendU32(&glb, kGlbChunkJson);
+  glb.insert(glb.end(), text.begin(), text.end());
+  if (write_bin) {
+    AppendU32(&glb, bin.size());
+    AppendU32(&glb, kGlbChunkBin);
+    glb.insert(glb.end(), bin.begin(), bin.end());
+  }
+  return glb;
 }
 
 /// Writes a finished file (a .glb the exporter made in memory) to `path`, replacing it.

@@ -204,12 +204,6 @@ void ExtensionsPresent(const Json& value, std::set<std::string>* out) {
   }
 }
 
-void AppendU32(std::vector<uint8_t>* out, size_t value) {
-  const auto v = static_cast<uint32_t>(value);
-  for (int shift = 0; shift < 32; shift += 8)
-    out->push_back(static_cast<uint8_t>(v >> shift & 0xFF));
-}
-
 bool IsIdentity(const glm::mat4& m) { return m == glm::mat4(1.0f); }
 
 std::vector<uint8_t> Merge(std::span<const SceneCharacter> characters) {
@@ -385,26 +379,10 @@ std::vector<uint8_t> Merge(std::span<const SceneCharacter> characters) {
   if (!used_list.empty()) out["extensionsUsed"] = std::move(used_list);
   if (!required_list.empty()) out["extensionsRequired"] = std::move(required_list);
 
-  std::string text = out.dump(-1, ' ', false, Json::error_handler_t::replace);
-  while (text.size() % 4 != 0) text.push_back(' ');
-  while (bin.size() % 4 != 0) bin.push_back(0);
   const bool write_bin = !bin.empty();
-  const size_t total = gltf::kGlbHeaderSize + gltf::kGlbChunkHeaderSize + text.size() +
-                       (write_bin ? gltf::kGlbChunkHeaderSize + bin.size() : 0);
-  if (total > 0xFFFFFFFFu) throw SceneError("the scene would be larger than 4 GiB");
-  std::vector<uint8_t> glb;
-  glb.reserve(total);
-  AppendU32(&glb, gltf::kGlbMagic);
-  AppendU32(&glb, gltf::kGlbVersion);
-  AppendU32(&glb, total);
-  AppendU32(&glb, text.size());
-  AppendU32(&glb, gltf::kGlbChunkJson);
-  glb.insert(glb.end(), text.begin(), text.end());
-  if (write_bin) {
-    AppendU32(&glb, bin.size());
-    AppendU32(&glb, gltf::kGlbChunkBin);
-    glb.insert(glb.end(), bin.begin(), bin.end());
-  }
+  std::vector<uint8_t> glb = gltf::AssembleGlb(
+      out.dump(-1, ' ', false, Json::error_handler_t::replace), std::move(bin), write_bin);
+  if (glb.empty()) throw SceneError("the scene would be larger than 4 GiB");
   return glb;
 }
 

@@ -25,14 +25,6 @@ std::string LastError(const char* what) {
   return s;
 }
 
-// Root placement: translate * rotate about +Y * uniform scale, column-major.
-void PlacementMatrix(const std::array<float, 3>& position, float yaw_deg, float scale, float m[16]) {
-  const double a = yaw_deg * kPi / 180.0;
-  const float c = static_cast<float>(std::cos(a)) * scale, s = static_cast<float>(std::sin(a)) * scale;
-  const float out[16] = {c, 0, -s, 0, 0, scale, 0, 0, s, 0, c, 0, position[0], position[1], position[2], 1};
-  for (int k = 0; k < 16; ++k) m[k] = out[k];
-}
-
 // Frame times: a cycle, random within bounds, or 1/fps; hitches replace the frame that
 // starts at or after their time.
 class Clock {
@@ -473,6 +465,13 @@ class Runner {
 };
 
 }  // namespace
+
+void PlacementMatrix(const std::array<float, 3>& position, float yaw_deg, float scale, float m[16]) {
+  const double a = yaw_deg * kPi / 180.0;
+  const float c = static_cast<float>(std::cos(a)) * scale, s = static_cast<float>(std::sin(a)) * scale;
+  const float out[16] = {c, 0, -s, 0, 0, scale, 0, 0, s, 0, c, 0, position[0], position[1], position[2], 1};
+  for (int k = 0; k < 16; ++k) m[k] = out[k];
+}
 
 bool RunScenario(const Scenario& scenario, const RunOptions& options, RunResult* out,
                  std::string* error) {

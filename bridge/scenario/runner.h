@@ -6,6 +6,7 @@
 // characters it names, plays its timeline frame by frame and records every character's
 // pose (trace.h). What an event's call refuses is kept as an event failure, not a crash.
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -41,6 +42,10 @@ struct RunOptions {
   /// fails after the characters were made).
   std::function<void(enl_context*, const std::vector<enl_character>&)> on_finish;
 };
+
+/// A character's root placement as the runner gives it to enl_character_set_world_transform:
+/// translate * rotate `yaw_deg` about +Y * uniform `scale`, column-major.
+void PlacementMatrix(const std::array<float, 3>& position, float yaw_deg, float scale, float m[16]);
 
 /// Runs `scenario`. False with `*error` when it cannot start (a model, profile or
 /// expression set refused, a gaze desc out of limits) or an update fails.

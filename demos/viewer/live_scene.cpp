@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <map>
 
+#include "runner.h"
+
 namespace viewer {
 namespace {
 
@@ -16,16 +18,6 @@ constexpr const char* kStateNames[5] = {"fatigue", "pain", "pleasure", "arousal"
 constexpr const char* kConversationNames[3] = {"idle", "listening", "speaking"};
 
 std::string LastError(const std::string& what) { return what + ": " + enl_last_error(); }
-
-// Yaw about +Y, uniform scale, then the position: the scenario's placement (and the
-// page's, which applies the same to the model's root).
-void Placement(const LiveCharacter& c, float m[16]) {
-  const float yaw = c.yaw_deg * 3.14159265358979f / 180.0f;
-  const float cs = std::cos(yaw) * c.scale, sn = std::sin(yaw) * c.scale;
-  const float columns[16] = {cs, 0, -sn, 0, 0, c.scale, 0, 0, sn, 0, cs, 0,
-                             c.position[0], c.position[1], c.position[2], 1};
-  std::copy(columns, columns + 16, m);
-}
 
 bool ReadFloat(const json& v, const char* key, float lo, float hi, float* out, std::string* error) {
   if (!v.is_number()) {
@@ -103,7 +95,7 @@ bool LiveScene::Load(const enliven::scenario::Scenario& scenario, const std::str
     cd.seed = spec.seed;
     cd.blink_rate_per_min = spec.blink_rate;
     float m[16];
-    Placement(c, m);
+    enliven::scenario::PlacementMatrix(c.position, c.yaw_deg, c.scale, m);
     if (enl_character_create(context_, &cd, &c.handle) != ENL_OK ||
         enl_character_set_eye_output(context_, c.handle, spec.eye_output) != ENL_OK ||
         enl_character_set_world_transform(context_, c.handle, ENL_WORLD_ROOT, m) != ENL_OK) {
