@@ -271,16 +271,15 @@ constexpr std::string_view kDefaultProfileJson = R"json(
       {"inputs": {"relief": 1}, "curve": [[0, 0], [1, -0.15]]}
     ]}
   },
-  // VRM 1.0 overrideBlink (expressions.md, "Procedural override"): the channels that
-  // squint or close the eyes attenuate the procedural blink by their weight, so the lid
-  // does not close twice through a squint (VRM's "eyes close twice" example). "blend", not
-  // "block": block stops every blink while the weight is > 0 at all, and an emotion that
-  // decays exponentially (AffectJob) stays above 0 long after it stops showing.
-  "blink_override": {
-    "eyeSquintLeft": "blend", "eyeSquintRight": "blend",
-    "cheekSquintLeft": "blend", "cheekSquintRight": "blend",
-    "eyeBlinkLeft": "blend", "eyeBlinkRight": "blend"
-  }
+  // VRM 1.0 overrideBlink (expressions.md, "Procedural override"), per eye: a lid
+  // tightener (AU7, anger and pain) already closes part of that eye, so its blink closes
+  // only the rest of the way and the lid does not close twice (VRM's "eyes close twice"
+  // example). "blend", not "block": block stops every blink while the weight is > 0 at
+  // all, and an emotion that decays exponentially (AffectJob) stays above 0 long after it
+  // stops showing. Not listed: cheekSquint (AU6 raises the cheek, the lid stays open, and
+  // a smiling person blinks as often as anyone), and eyeBlink itself (the mood's lid is
+  // already the resting lid that the blink closes from, character_pool.cpp's WriteFace).
+  "blink_override": {"eyeSquintLeft": "blend", "eyeSquintRight": "blend"}
 }
 )json";
 

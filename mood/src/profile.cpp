@@ -223,14 +223,17 @@ bool Profile::Compile(const ProfileDesc& desc, Profile* out, ProfileError* error
   }
   p.term_begin_[kProfileOutputCount] = static_cast<uint16_t>(p.terms_.size());
   for (int c = 0; c < kMorphChannelCount; ++c) {
+    const std::string_view name = animation::MorphChannelName(static_cast<animation::MorphChannel>(c));
+    const uint8_t eyes = name.ends_with("Left") ? 1 : name.ends_with("Right") ? 2 : 3;
+    const Profile::OverrideChannel channel{static_cast<uint16_t>(c), eyes};
     switch (desc.blink_override[c]) {
       case BlinkOverride::kNone:
         break;
       case BlinkOverride::kBlock:
-        p.block_channels_.push_back(static_cast<uint16_t>(c));
+        p.block_channels_.push_back(channel);
         break;
       case BlinkOverride::kBlend:
-        p.blend_channels_.push_back(static_cast<uint16_t>(c));
+        p.blend_channels_.push_back(channel);
         break;
       default:
         return Fail(error,
@@ -350,11 +353,16 @@ bool ProfileJob::Run() const {
     };
     for (int c = 0; c < kMorphChannelCount; ++c) result.face[c] = clamped(c);
     for (int d = 0; d < kProfileDriveCount; ++d) result.drive[d] = clamped(kMorphChannelCount + d);
-    float blend = 0.0f;
-    for (const uint16_t c : p.blend_channels_) blend += result.face[c];
-    bool blocked = false;
-    for (const uint16_t c : p.block_channels_) blocked = blocked || result.face[c] > 0.0f;
-    result.blink_suppression = blocked ? 1.0f : std::min(blend, 1.0f);
+    for (int e = 0; e < 2; ++e) {
+      const unsigned eye = 1u << e;
+      float blend = 0.0f;
+      for (const Profile::OverrideChannel& o : p.blend_channels_)
+        if (o.eyes & eye) blend += result.face[o.channel];
+      bool blocked = false;
+      for (const Profile::OverrideChannel& o : p.block_channels_)
+        blocked = blocked || ((o.eyes & eye) && result.face[o.channel] > 0.0f);
+      result.blink_suppression[e] = blocked ? 1.0f : std::min(blend, 1.0f);
+    }
   }
   return true;
 }

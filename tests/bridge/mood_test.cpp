@@ -381,18 +381,28 @@ TEST(Mood, ClosedEyesHoldTheBlinkBackAndNothingPassesOne) {
     for (const auto& [name, w] : s.Face()) hi = std::max(hi, w);
   });
   EXPECT_LE(hi, 1.0f);
-  // A big smile squints the eyes (AU6): blinks are attenuated (VRM's overrideBlink blend).
-  MoodSim smiling(10), plain(10);
+  // A smile raises the cheeks (AU6), not the lids: a smiling NPC blinks all the way, as a
+  // calm one does. Anger tightens the lids (AU7, eyeSquint 0.4): its blinks close only the
+  // rest of the way (VRM's overrideBlink blend, per eye).
+  MoodSim smiling(10), angry(10), plain(10);
   ASSERT_EQ(enl_character_set_emotion(smiling.ctx(), smiling.c(), ENL_EMOTION_JOY, 1.0f), ENL_OK);
-  for (MoodSim* m : {&smiling, &plain}) {
+  ASSERT_EQ(enl_character_set_emotion(angry.ctx(), angry.c(), ENL_EMOTION_ANGER, 1.0f), ENL_OK);
+  for (MoodSim* m : {&smiling, &angry, &plain}) {
     ASSERT_EQ(enl_character_set_gaze_wander(m->ctx(), m->c(), 0.0f, 1.0f), ENL_OK);
     m->Run(2.0);
   }
-  float peak_smiling = 0, peak_plain = 0;
+  float peak_smiling = 0, peak_angry = 0, peak_plain = 0, angry_squint = 0;
   smiling.Run(30.0, 60.0f, [&] { peak_smiling = std::max(peak_smiling, smiling.W("eyeBlinkLeft")); });
+  angry.Run(30.0, 60.0f, [&] {
+    peak_angry = std::max(peak_angry, angry.W("eyeBlinkRight"));
+    angry_squint = angry.W("eyeSquintRight");
+  });
   plain.Run(30.0, 60.0f, [&] { peak_plain = std::max(peak_plain, plain.W("eyeBlinkLeft")); });
   EXPECT_GT(peak_plain, 0.95f);
-  EXPECT_LT(peak_smiling, 0.5f);
+  EXPECT_GT(peak_smiling, 0.95f);
+  EXPECT_GT(angry_squint, 0.3f);
+  EXPECT_GT(peak_angry, 0.45f);  // it still blinks...
+  EXPECT_LT(peak_angry, 1.0f - 0.8f * angry_squint);  // ...by the part the squint left open
 }
 
 // ---- Profiles --------------------------------------------------------------------------

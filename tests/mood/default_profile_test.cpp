@@ -81,7 +81,8 @@ TEST(DefaultProfile, CalmIsNeutral) {
   EXPECT_EQ(D(o, ProfileDrive::kEyelidBaseline), 0.0f);
   EXPECT_EQ(D(o, ProfileDrive::kGripTension), 0.2f);
   EXPECT_EQ(D(o, ProfileDrive::kGazePitchOffsetDeg), 0.0f);
-  EXPECT_EQ(o.blink_suppression, 0.0f);
+  EXPECT_EQ(o.blink_suppression[0], 0.0f);
+  EXPECT_EQ(o.blink_suppression[1], 0.0f);
 }
 
 TEST(DefaultProfile, JoyShowsTheDuchenneSmile) {
@@ -167,7 +168,8 @@ TEST(DefaultProfile, PainFollowsPspi) {
     previous = pspi;
   }
   // The closed, squeezed eyes suppress the procedural blink.
-  EXPECT_EQ(worst.blink_suppression, 1.0f);
+  EXPECT_EQ(worst.blink_suppression[0], 1.0f);
+  EXPECT_EQ(worst.blink_suppression[1], 1.0f);
 }
 
 TEST(DefaultProfile, FatigueDroopsTheLidsAndSlowsTheEyes) {
@@ -261,17 +263,21 @@ TEST(DefaultProfile, BlendsTakeTheStrongerAuAndMixDifferentOnes) {
   EXPECT_GT(F(Outputs(t), M::kMouthFrownLeft), sad + 0.1f);
 }
 
-TEST(DefaultProfile, SquintsAttenuateTheBlinkAsVrmBlend) {
-  EXPECT_EQ(Outputs(Calm()).blink_suppression, 0.0f);
+TEST(DefaultProfile, LidTightenersAttenuateTheirOwnEyesBlinkAsVrmBlend) {
+  EXPECT_EQ(Outputs(Calm()).blink_suppression[0], 0.0f);
+  // Anger tightens both lids (AU7): each eye's blink closes only the rest of the way,
+  // by that eye's squint and not by the pair's sum.
+  const ProfileOutput anger = Outputs(EmotionAt(Emotion::kAnger, 1.0f));
+  EXPECT_GT(F(anger, M::kEyeSquintLeft), 0.2f);
+  EXPECT_NEAR(anger.blink_suppression[0], F(anger, M::kEyeSquintLeft), 1e-6f);
+  EXPECT_NEAR(anger.blink_suppression[1], F(anger, M::kEyeSquintRight), 1e-6f);
+  // A smile raises the cheeks (AU6), not the lids: a smiling person blinks fully.
   const ProfileOutput joy = Outputs(EmotionAt(Emotion::kJoy, 1.0f));
-  // blend: the sum of the listed channels' weights (both cheekSquints here), saturated.
-  EXPECT_NEAR(joy.blink_suppression,
-              std::min(1.0f, F(joy, M::kCheekSquintLeft) + F(joy, M::kCheekSquintRight) +
-                                 F(joy, M::kEyeSquintLeft) + F(joy, M::kEyeSquintRight)),
-              1e-6f);
-  EXPECT_GT(joy.blink_suppression, 0.5f);
+  EXPECT_GT(F(joy, M::kCheekSquintLeft), 0.3f);
+  EXPECT_EQ(joy.blink_suppression[0], 0.0f);
+  EXPECT_EQ(joy.blink_suppression[1], 0.0f);
   // Surprise widens the eyes: no squint, no suppression.
-  EXPECT_EQ(Outputs(EmotionAt(Emotion::kSurprise, 1.0f)).blink_suppression, 0.0f);
+  EXPECT_EQ(Outputs(EmotionAt(Emotion::kSurprise, 1.0f)).blink_suppression[1], 0.0f);
 }
 
 // ---- Sweeps: one input moved across its range, the others held at a random state --------
@@ -323,20 +329,21 @@ std::string Describe(AffectTargets t) {
 
 // Every output of ProfileOutput as one list, with its range: the face channels, the blink
 // suppression, then the drives.
-constexpr int kSweptOutputs = animation::kMorphChannelCount + 1 + kProfileDriveCount;
+constexpr int kSweptOutputs = animation::kMorphChannelCount + 2 + kProfileDriveCount;
 float SweptOutput(const ProfileOutput& o, int i) {
   if (i < animation::kMorphChannelCount) return o.face[i];
-  if (i == animation::kMorphChannelCount) return o.blink_suppression;
-  return o.drive[i - animation::kMorphChannelCount - 1];
+  if (i < animation::kMorphChannelCount + 2) return o.blink_suppression[i - animation::kMorphChannelCount];
+  return o.drive[i - animation::kMorphChannelCount - 2];
 }
 std::string SweptName(int i) {
-  if (i == animation::kMorphChannelCount) return "blink_suppression";
-  const int output = i < animation::kMorphChannelCount ? i : i - 1;
+  if (i == animation::kMorphChannelCount) return "blink_suppression[left]";
+  if (i == animation::kMorphChannelCount + 1) return "blink_suppression[right]";
+  const int output = i < animation::kMorphChannelCount ? i : i - 2;
   return std::string(ProfileOutputName(output));
 }
 float SweptRange(int i) {
-  if (i <= animation::kMorphChannelCount) return 1.0f;
-  const int output = i - 1;
+  if (i < animation::kMorphChannelCount + 2) return 1.0f;
+  const int output = i - 2;
   return ProfileOutputMax(output) - ProfileOutputMin(output);
 }
 
@@ -347,9 +354,9 @@ float SweptRange(int i) {
 // output may move faster than 2 x its range per unit of input (the default profile's
 // steepest face channel or drive is pain's lid closure, [0.5, 0.1] -> [1, 0.9] on
 // eyelid_baseline: 1.6 per unit), so a jump anywhere of more than 1-2 % of an output's
-// range fails. The blink suppression is the saturated sum of the squint channels, and pain
-// drives four of them at once (2 x 0.8 + 2 x 1 = 3.6 per unit): it gets 4.
-float MaxSlope(int swept) { return swept == animation::kMorphChannelCount ? 4.0f : 2.0f; }
+// range fails. Each eye's blink suppression is its lid tightener's weight, no steeper than
+// the channel.
+float MaxSlope(int /*swept*/) { return 2.0f; }
 
 TEST(DefaultProfile, NoOutputJumpsWhenOneInputMovesALittle) {
   constexpr int kStates = 150, kSteps = 256;

@@ -133,7 +133,8 @@ TEST(ProfileJson, MinimalProfileKeepsEveryDefault) {
     for (int d = 0; d < kProfileDriveCount; ++d)
       EXPECT_EQ(o.drive[d], ProfileOutputDefault(ProfileOutputIndex(static_cast<ProfileDrive>(d))));
     EXPECT_EQ(o.Drive(ProfileDrive::kBreathingRate), 12.0f);
-    EXPECT_EQ(o.blink_suppression, 0.0f);
+    EXPECT_EQ(o.blink_suppression[0], 0.0f);
+    EXPECT_EQ(o.blink_suppression[1], 0.0f);
     EXPECT_EQ(p.term_count(), 0);
   }
 }
@@ -223,7 +224,8 @@ TEST(ProfileJson, RoundTripsThroughSave) {
         const ProfileOutput oa = Eval(a, s), ob = Eval(b, s);
         for (int c = 0; c < animation::kMorphChannelCount; ++c) EXPECT_EQ(oa.face[c], ob.face[c]);
         for (int d = 0; d < kProfileDriveCount; ++d) EXPECT_EQ(oa.drive[d], ob.drive[d]);
-        EXPECT_EQ(oa.blink_suppression, ob.blink_suppression);
+        EXPECT_EQ(oa.blink_suppression[0], ob.blink_suppression[0]);
+        EXPECT_EQ(oa.blink_suppression[1], ob.blink_suppression[1]);
       }
     }
   }
@@ -317,29 +319,41 @@ TEST(ProfileJson, OutputsAreClampedToTheirRanges) {
   EXPECT_NEAR(Face(Eval(p, With(ProfileInput::kJoy, 0.1f)), MorphChannel::kJawOpen), 0.95f, 1e-6f);
 }
 
-TEST(ProfileJson, BlinkOverrideFollowsVrm) {
+TEST(ProfileJson, BlinkOverrideFollowsVrmPerEye) {
   const std::string outputs = R"(
       "eyeSquintLeft": {"terms": [{"inputs": {"joy": 1}, "curve": [[0, 0], [1, 1]]}]},
-      "eyeSquintRight": {"terms": [{"inputs": {"joy": 1}, "curve": [[0, 0], [1, 1]]}]},
+      "eyeSquintRight": {"terms": [{"inputs": {"joy": 1}, "curve": [[0, 0], [1, 0.5]]}]},
       "eyeBlinkLeft": {"terms": [{"inputs": {"pain": 1}, "curve": [[0, 0], [1, 1]]}]},
+      "cheekSquintLeft": {"terms": [{"inputs": {"anger": 1}, "curve": [[0, 0], [1, 0.3]]}]},
+      "browInnerUp": {"terms": [{"inputs": {"sadness": 1}, "curve": [[0, 0], [1, 1]]}]},
       "jawOpen": {"terms": [{"inputs": {"fear": 1}, "curve": [[0, 0], [1, 1]]}]})";
   const Profile p = MustLoad(Doc(outputs, R"(, "blink_override": {"eyeSquintLeft": "blend",
-      "eyeSquintRight": "blend", "eyeBlinkLeft": "block", "jawOpen": "none"})"));
-  // blend: the sum of the weights, saturated.
-  EXPECT_EQ(Eval(p, {}).blink_suppression, 0.0f);
-  EXPECT_NEAR(Eval(p, With(ProfileInput::kJoy, 0.2f)).blink_suppression, 0.4f, 1e-6f);
-  EXPECT_EQ(Eval(p, With(ProfileInput::kJoy, 0.7f)).blink_suppression, 1.0f);
+      "eyeSquintRight": "blend", "eyeBlinkLeft": "block", "cheekSquintLeft": "blend",
+      "browInnerUp": "blend", "jawOpen": "none"})"));
+  const auto left = [&](const AffectState& s) { return Eval(p, s).blink_suppression[0]; };
+  const auto right = [&](const AffectState& s) { return Eval(p, s).blink_suppression[1]; };
+  // blend: each eye sums the weights of its own side's channels, saturated.
+  EXPECT_EQ(left({}), 0.0f);
+  EXPECT_NEAR(left(With(ProfileInput::kJoy, 0.2f)), 0.2f, 1e-6f);
+  EXPECT_NEAR(right(With(ProfileInput::kJoy, 0.2f)), 0.1f, 1e-6f);
+  EXPECT_NEAR(left(With(ProfileInput::kJoy, 0.3f, With(ProfileInput::kAnger, 1.0f))), 0.6f, 1e-6f);
+  EXPECT_NEAR(right(With(ProfileInput::kJoy, 0.3f, With(ProfileInput::kAnger, 1.0f))), 0.15f, 1e-6f);
+  EXPECT_EQ(left(With(ProfileInput::kJoy, 1.0f)), 1.0f);
+  EXPECT_NEAR(right(With(ProfileInput::kJoy, 1.0f)), 0.5f, 1e-6f);
+  // A channel of neither side counts for both eyes.
+  EXPECT_NEAR(left(With(ProfileInput::kSadness, 0.25f)), 0.25f, 1e-6f);
+  EXPECT_NEAR(right(With(ProfileInput::kSadness, 0.25f)), 0.25f, 1e-6f);
   // none: ignored.
-  EXPECT_EQ(Eval(p, With(ProfileInput::kFear, 1.0f)).blink_suppression, 0.0f);
-  // block: any weight > 0 suppresses fully, whatever the blends say.
-  EXPECT_EQ(Eval(p, With(ProfileInput::kPain, 0.001f)).blink_suppression, 1.0f);
-  EXPECT_EQ(
-      Eval(p, With(ProfileInput::kPain, 0.001f, With(ProfileInput::kJoy, 0.1f))).blink_suppression,
-      1.0f);
+  EXPECT_EQ(left(With(ProfileInput::kFear, 1.0f)), 0.0f);
+  // block: any weight > 0 suppresses its eye fully, whatever the blends say; not the other.
+  EXPECT_EQ(left(With(ProfileInput::kPain, 0.001f)), 1.0f);
+  EXPECT_EQ(right(With(ProfileInput::kPain, 0.001f)), 0.0f);
+  EXPECT_EQ(left(With(ProfileInput::kPain, 0.001f, With(ProfileInput::kJoy, 0.1f))), 1.0f);
   // Overrides are read from the output weights, after clamping and overrides.
   ProfileOverrides ov;
   ASSERT_TRUE(ov.SetBase(ProfileOutputIndex(MorphChannel::kEyeSquintLeft), 0.25f));
-  EXPECT_NEAR(Eval(p, {}, &ov).blink_suppression, 0.25f, 1e-6f);
+  EXPECT_NEAR(Eval(p, {}, &ov).blink_suppression[0], 0.25f, 1e-6f);
+  EXPECT_EQ(Eval(p, {}, &ov).blink_suppression[1], 0.0f);
 }
 
 // ---- Errors: exact positions -------------------------------------------------------------
@@ -721,7 +735,8 @@ TEST(ProfileJobTest, BatchEqualsOneByOne) {
     for (int c = 0; c < animation::kMorphChannelCount; ++c)
       EXPECT_EQ(b.outputs[i].face[c], one.face[c]);
     for (int d = 0; d < kProfileDriveCount; ++d) EXPECT_EQ(b.outputs[i].drive[d], one.drive[d]);
-    EXPECT_EQ(b.outputs[i].blink_suppression, one.blink_suppression);
+    EXPECT_EQ(b.outputs[i].blink_suppression[0], one.blink_suppression[0]);
+    EXPECT_EQ(b.outputs[i].blink_suppression[1], one.blink_suppression[1]);
   }
   EXPECT_EQ(b.outputs[5].Face(MorphChannel::kJawOpen), 0.3f);
 }

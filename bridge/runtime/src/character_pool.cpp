@@ -429,13 +429,12 @@ void CharacterPool::WriteFace(uint32_t i, bool base) {
   // (VRM's overrideBlink "blend"), and never past 1.
   const GazeFrame& g = gaze_.frame(i);
   const float baseline = po.Drive(mood::ProfileDrive::kEyelidBaseline);
-  const float keep = 1.0f - po.blink_suppression;
   const float blink[2] = {blink_left_[i], blink_right_[i]};
   const MorphChannel lids[2] = {MorphChannel::kEyeBlinkLeft, MorphChannel::kEyeBlinkRight};
   for (int e = 0; e < 2; ++e) {
     const float mood_lid = std::max(baseline, po.face[static_cast<int>(lids[e])]);
     const float lid = 1.0f - (1.0f - g.lid_down[e]) * (1.0f - mood_lid);
-    w[index(lids[e])] = lid + (1.0f - lid) * blink[e] * keep;
+    w[index(lids[e])] = lid + (1.0f - lid) * blink[e] * (1.0f - po.blink_suppression[e]);
   }
   gaze_.WriteMorphs(i, rig.gaze, po, w);
 }

@@ -27,13 +27,16 @@
 //   none   the channel does not touch the procedural blink;
 //   block  while the channel's weight is > 0 the procedural blink is suppressed fully;
 //   blend  the channel suppresses the blink by its weight.
-// blink_suppression = 1 if any "block" channel is > 0, else saturate(sum of the "blend"
-// channels' weights). This is the spec's `factor = 1.0 - saturate(value)` with
-// `SetBlinkWeight(blinkWeight * factor)`, and three-vrm's overrideBlinkAmount (1 for an
-// active block, the weight for blend, summed and saturated). The consumer multiplies the
-// procedural blink's closure by (1 - blink_suppression). Each listed channel counts
-// separately, so a symmetric pair (eyeSquintLeft and eyeSquintRight at 0.5) suppresses
-// fully. The weights are the clamped outputs of this profile (after overrides).
+// Each eye has its own suppression: a channel whose name ends in Left counts for the
+// character's left eye only, one ending in Right for the right eye, any other for both.
+// Per eye, blink_suppression = 1 if any of its "block" channels is > 0, else saturate(sum
+// of its "blend" channels' weights). This is the spec's `factor = 1.0 - saturate(value)`
+// with `SetBlinkWeight(blinkWeight * factor)`, and three-vrm's overrideBlinkAmount (1 for
+// an active block, the weight for blend, summed and saturated), taken per eye because
+// ARKit's channels are per eye where VRM's expressions are whole-face: a symmetric pair
+// (eyeSquintLeft and eyeSquintRight at 0.5) suppresses each eye's blink by half, not both
+// fully. The consumer multiplies each eye's procedural closure by (1 - its suppression).
+// The weights are the clamped outputs of this profile (after overrides).
 // The eyelid_baseline drive is not a face channel and takes no override: the blink
 // controller closes from that resting lid, so nothing closes twice. The lid a character
 // shows between blinks is max(face[eyeBlink*], drive[eyelid_baseline]).
@@ -280,8 +283,12 @@ class Profile {
   std::vector<Term> terms_;
   std::vector<Input> inputs_;
   std::vector<Curve> curves_;  // by term
-  std::vector<uint16_t> block_channels_;
-  std::vector<uint16_t> blend_channels_;
+  struct OverrideChannel {
+    uint16_t channel;  // MorphChannel
+    uint8_t eyes;      // bit 0 the left eye, bit 1 the right
+  };
+  std::vector<OverrideChannel> block_channels_;
+  std::vector<OverrideChannel> blend_channels_;
 };
 
 /// Per-character replacements of single entries of a shared profile: an output's base
@@ -319,7 +326,9 @@ struct ProfileOverrides {
 struct ProfileOutput {
   float face[animation::kMorphChannelCount];  ///< By MorphChannel, [0, 1].
   float drive[kProfileDriveCount];            ///< By ProfileDrive, each in its range.
-  float blink_suppression;  ///< [0, 1]; multiply the procedural blink by 1 - this.
+  /// By eye (0 the character's left, 1 its right), [0, 1]: multiply that eye's
+  /// procedural blink by 1 - this.
+  float blink_suppression[2];
 
   float Face(animation::MorphChannel c) const { return face[static_cast<int>(c)]; }
   float Drive(ProfileDrive d) const { return drive[static_cast<int>(d)]; }
