@@ -90,6 +90,9 @@ enliven_test_binary(bridge_tests bridge enliven)
 target_include_directories(bridge_tests PRIVATE ${PROJECT_SOURCE_DIR}/bridge/src)
 # The scenario library: its parser, measures on synthetic and real runs, CSV and plots.
 enliven_test_binary(scenario_tests scenario enliven_scenario scenario.)
+if(TARGET enliven_viewer_scene)  # demos/viewer, without its server
+  enliven_test_binary(viewer_tests viewer enliven_viewer_scene viewer.)
+endif()
 foreach(_t animation_tests bridge_tests scenario_tests)
   if(TARGET ${_t})
     target_link_libraries(${_t} PRIVATE enliven_test_support)

@@ -139,9 +139,11 @@ int main(int argc, char** argv) {
   server.Post("/api/control", [&](const httplib::Request& req, httplib::Response& res) {
     json body;
     if (!parse(req, res, &body)) return;
-    std::lock_guard<std::mutex> hold(lock);
+    viewer::ControlRequest request;
     std::string why;
-    if (!scene.Control(body, &why)) return Refuse(res, why);
+    if (!viewer::ParseControl(body, &request, &why)) return Refuse(res, why);
+    std::lock_guard<std::mutex> hold(lock);
+    if (!scene.Control(request, &why)) return Refuse(res, why);
     Reply(res, json{{"ok", true}});
   });
   server.Post("/api/play", [&](const httplib::Request& req, httplib::Response& res) {

@@ -78,7 +78,14 @@ class Npc {
   }
 
   apply(pose) {
-    pose.bones.forEach((q, i) => { if (this.bones[i]) this.bones[i].quaternion.set(q[0], q[1], q[2], q[3]); });
+    // [rotation xyzw, translation xyz, scale xyz], the bone's local transform.
+    pose.bones.forEach((b, i) => {
+      const node = this.bones[i];
+      if (!node) return;
+      node.quaternion.set(b[0], b[1], b[2], b[3]);
+      node.position.set(b[4], b[5], b[6]);
+      node.scale.set(b[7], b[8], b[9]);
+    });
     pose.morphs.forEach((w, i) => { for (const [mesh, index] of this.morphs[i]) mesh.morphTargetInfluences[index] = w; });
     this.pose = pose;
   }
