@@ -19,6 +19,7 @@ bool LiveScene::Load(const enliven::scenario::Scenario& scenario, const std::str
                      std::string* error) {
   scenario_ = &scenario;
   if (!live_.Load(scenario, error)) return false;
+  if (cache_dir.empty()) return live_.Start(error);
   std::error_code ec;
   std::filesystem::create_directories(cache_dir, ec);
   // Before the first update every character is at its rest pose: the page only needs the

@@ -9,7 +9,8 @@
 add_library(enliven_fuzz_tinygltf OBJECT tinygltf_impl.cpp)
 target_link_libraries(enliven_fuzz_tinygltf PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 
-set(ENLIVEN_FUZZ_TARGETS fuzz_gltf fuzz_profile fuzz_mapping fuzz_expressions fuzz_api fuzz_scenario)
+set(ENLIVEN_FUZZ_TARGETS fuzz_gltf fuzz_profile fuzz_mapping fuzz_expressions fuzz_api fuzz_scenario
+  fuzz_viewer_control)
 foreach(_t ${ENLIVEN_FUZZ_TARGETS})
   add_executable(${_t} ${_t}.cpp)
   # The harnesses reach the bridge's internal rig and mapping code (bridge/src).
@@ -21,6 +22,12 @@ endforeach()
 
 # Scenario files (bridge/scenario) are read by the command line and the scenario tests.
 target_link_libraries(fuzz_scenario PRIVATE enliven_scenario)
+# The live viewer's control posts: its scene and parser, built here from demos/viewer (the
+# fuzz build leaves the demos and the viewer's server out).
+target_sources(fuzz_viewer_control PRIVATE ${PROJECT_SOURCE_DIR}/demos/viewer/live_scene.cpp
+  ${PROJECT_SOURCE_DIR}/demos/viewer/control.cpp)
+target_include_directories(fuzz_viewer_control PRIVATE ${PROJECT_SOURCE_DIR}/demos/viewer)
+target_link_libraries(fuzz_viewer_control PRIVATE enliven_scenario nlohmann_json::nlohmann_json)
 
 add_executable(enliven_fuzz_make_seeds make_seeds.cpp)
 target_link_libraries(enliven_fuzz_make_seeds PRIVATE enliven enliven_warnings nlohmann_json::nlohmann_json)

@@ -5,7 +5,7 @@
 // winks, grip, breathing, idle noise, profiles and overrides, expressions, input bones,
 // updates, pose reads with buffers too small, and the bulk calls: channel maps with random
 // indices, bulk reads with random strides into the tightest buffers, bulk sets of random
-// floats and flags), with floats that are often NaN, inf, huge or tiny, and handles that are
+// floats and flags, recorders written as one scene), with floats that are often NaN, inf, huge or tiny, and handles that are
 // stale or made up. Whatever the calls, nothing may crash, and every pose read back must keep
 // the header's promises (weights in [0, 1], unit rotations, finite transforms; a bulk read
 // equal to the per-character reads bit for bit, nothing written past a row or on failure; a
@@ -16,11 +16,15 @@
 // what it made and restores the context-wide descs, and every character is given an
 // explicit seed, so that no input changes the next one's outcome.
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "fuzz_common.h"
@@ -479,9 +483,63 @@ void BulkSet(Reader& r, State& s) {
   }
 }
 
+// Records up to three characters (live, stale or made up) for a few frames and writes them
+// as one scene with made-up names, matrices (often not finite) and paths (a writable file,
+// a folder, a missing folder, empty, NULL). An accepted scene is a whole GLB of the length
+// its header says; a refused one is one of the documented codes.
+void RecordScene(Reader& r, State& s) {
+  enl_recorder* recorders[3] = {};
+  const uint32_t wanted = r.U8() % 4;
+  uint32_t made = 0;
+  for (uint32_t k = 0; k < wanted; ++k)
+    if (enl_recorder_create(g_context, s.Pick(r), &recorders[made]) == ENL_OK) ++made;
+  for (uint32_t f = r.U8() % 4; f > 0; --f) {
+    for (uint32_t k = 0; k < made; ++k) enl_recorder_capture(recorders[k]);
+    enl_context_update(g_context, r.Float());
+  }
+  std::string names[3];
+  const char* name_ptrs[3] = {};
+  for (int k = 0; k < 3; ++k) {
+    for (uint32_t n = r.U8() % 24; n > 0; --n) names[k] += static_cast<char>(r.U8() | 1);
+    name_ptrs[k] = (r.U8() & 3) ? names[k].c_str() : nullptr;
+  }
+  float matrices[48];
+  for (int k = 0; k < 48; ++k) matrices[k] = (r.U8() & 1) ? r.Float() : (k % 16) % 5 == 0 ? 1.0f : 0.0f;
+  static const std::string file = "/tmp/enliven_fuzz_api_" + std::to_string(getpid()) + ".glb";
+  const char* paths[] = {file.c_str(), "/tmp", "/nonexistent/dir/scene.glb", "", nullptr};
+  const char* path = paths[r.U8() % 5];
+  const uint32_t count = r.U8() % 4;  // past `made`: NULL recorders
+  const bool null_names = r.U8() & 1, null_matrices = r.U8() & 1, null_list = (r.U8() & 7) == 0;
+  std::remove(file.c_str());
+  const enl_result result = enl_recorder_write_scene_glb(
+      null_list ? nullptr : recorders, count, null_names ? nullptr : name_ptrs,
+      null_matrices ? nullptr : matrices, path);
+  if (result == ENL_OK) {
+    bool finite = true;  // the matrices of the recorders given
+    for (uint32_t k = 0; k < 16 * count && k < 48; ++k) finite = finite && std::isfinite(matrices[k]);
+    if (count == 0 || count > made || path != file.c_str())
+      Violation("a scene was written from a refused list or path", count);
+    if (!null_matrices && !finite) Violation("a scene was written with a non-finite matrix", count);
+    FILE* in = std::fopen(file.c_str(), "rb");
+    uint8_t header[12] = {};
+    const size_t got = in ? std::fread(header, 1, 12, in) : 0;
+    long size = 0;
+    if (in && std::fseek(in, 0, SEEK_END) == 0) size = std::ftell(in);
+    if (in) std::fclose(in);
+    const uint32_t length = header[8] | header[9] << 8 | header[10] << 16 | uint32_t{header[11]} << 24;
+    if (got != 12 || std::memcmp(header, "glTF", 4) != 0 || header[4] != 2 || length != size)
+      Violation("a written scene is not a whole GLB", static_cast<double>(size));
+  } else if (result != ENL_ERROR_INVALID_ARGUMENT && result != ENL_ERROR_IO &&
+             result != ENL_ERROR_UNSUPPORTED && result != ENL_ERROR_OUT_OF_MEMORY) {
+    Violation("enl_recorder_write_scene_glb returned an undocumented code", result);
+  }
+  std::remove(file.c_str());
+  for (enl_recorder* rec : recorders) enl_recorder_destroy(rec);
+}
+
 void Step(Reader& r, State& s) {
   enl_context* ctx = g_context;
-  switch (r.U8() % 40) {
+  switch (r.U8() % 41) {
     case 0: {
       if (s.made.size() >= 16) break;
       enl_character_desc d{};
@@ -708,6 +766,7 @@ void Step(Reader& r, State& s) {
       enl_character_set_lod(ctx, c, static_cast<int32_t>(r.U8() % 6) - 1);
       break;
     }
+    case 40: RecordScene(r, s); break;
   }
 }
 
