@@ -1,9 +1,11 @@
 // SPDX-FileCopyrightText: 2026 Enliven contributors
 // SPDX-License-Identifier: MIT
 // The 52 ARKit facial targets of the built-in character, as smooth displacement fields
-// over the face geometry (character_face.cpp). Amplitudes are a stylized 3-6 mm; a
-// field's weight falls off with smoothstep from its centre, so no target moves a lone
-// vertex.
+// over the face geometry (character_face.cpp). Amplitudes are stylized, 6-12 mm at the
+// centre of a field (about twice a real face's, as a game character's are): at 1 each
+// emotion's prototype must read in a still at a few metres (docs/watch_it.md, "The eight
+// stills"). A field's weight falls off with smoothstep from its centre, so no target moves
+// a lone vertex.
 #include <cmath>
 #include <functional>
 #include <glm/common.hpp>
@@ -134,7 +136,7 @@ std::vector<glm::vec3> Make(const CharacterGeometry& g, MorphChannel ch) {
       const glm::vec3 under_eye = At(s * 0.034f, 1.630f);
       return Deltas(g, [=](const glm::vec3& p, const VertexTag& t) {
         const glm::vec3 cheek =
-            IsSkin(t) ? Field(p, under_eye, {0.02f, 0.01f, 0.02f}) * glm::vec3(0.0f, 0.0015f, 0.0f)
+            IsSkin(t) ? Field(p, under_eye, {0.02f, 0.01f, 0.02f}) * glm::vec3(0.0f, 0.003f, 0.0f)
                       : glm::vec3(0.0f);
         return MoveLids(t, s, {-2.0f, 14.0f, false}) + cheek;
       });
@@ -155,29 +157,36 @@ std::vector<glm::vec3> Make(const CharacterGeometry& g, MorphChannel ch) {
       return eye(s, y_axis, s * kEyeLookDeg, {});
     case C::kBrowDownLeft:
     case C::kBrowDownRight:
-      return field(IsBrowOrSkin, At(s * 0.032f, 1.681f), {0.028f, 0.018f, 0.03f},
-                   {-s * 0.0015f, -0.0045f, 0.0006f});
+    {
+      // The whole brow lowers, its inner end most and drawn in (the frown's V).
+      const glm::vec3 brow = At(s * 0.028f, 1.681f), inner = At(s * 0.012f, 1.679f);
+      return Deltas(g, [=](const glm::vec3& p, const VertexTag& t) {
+        if (!IsBrowOrSkin(t)) return glm::vec3(0.0f);
+        return Field(p, brow, {0.032f, 0.02f, 0.03f}) * glm::vec3(-s * 0.004f, -0.009f, 0.0015f) +
+               Field(p, inner, {0.016f, 0.016f, 0.03f}) * glm::vec3(-s * 0.003f, -0.006f, 0.001f);
+      });
+    }
     case C::kBrowInnerUp: {
       const glm::vec3 left = At(0.016f, 1.679f), right = At(-0.016f, 1.679f);
       return Deltas(g, [=](const glm::vec3& p, const VertexTag& t) {
         if (!IsBrowOrSkin(t)) return glm::vec3(0.0f);
         const glm::vec3 radii(0.018f, 0.022f, 0.03f);
         const float w = Field(p, left, radii) + Field(p, right, radii);
-        return std::min(w, 1.0f) * glm::vec3(0.0f, 0.0045f, 0.0f);
+        return std::min(w, 1.0f) * glm::vec3(0.0f, 0.009f, 0.0005f);
       });
     }
     case C::kBrowOuterUpLeft:
     case C::kBrowOuterUpRight:
       return field(IsBrowOrSkin, At(s * 0.05f, 1.677f), {0.02f, 0.022f, 0.03f},
-                   {0.0f, 0.0045f, 0.0f});
+                   {0.0f, 0.008f, 0.0f});
     case C::kCheekSquintLeft:
     case C::kCheekSquintRight: {
       const glm::vec3 cheek_centre = At(s * 0.042f, 1.615f);
       return Deltas(g, [=](const glm::vec3& p, const VertexTag& t) {
-        const glm::vec3 cheek = IsSkin(t) ? Field(p, cheek_centre, {0.024f, 0.018f, 0.03f}) *
-                                                glm::vec3(0.0f, 0.003f, 0.001f)
+        const glm::vec3 cheek = IsSkin(t) ? Field(p, cheek_centre, {0.026f, 0.02f, 0.03f}) *
+                                                glm::vec3(0.0f, 0.006f, 0.0025f)
                                           : glm::vec3(0.0f);
-        return cheek + MoveLids(t, s, {0.0f, 5.0f, false});
+        return cheek + MoveLids(t, s, {0.0f, 8.0f, false});
       });
     }
     case C::kCheekPuff: {
@@ -197,8 +206,12 @@ std::vector<glm::vec3> Make(const CharacterGeometry& g, MorphChannel ch) {
       const glm::vec3 lip = At(s * 0.012f, kMouthY + 0.008f);
       return Deltas(g, [=](const glm::vec3& p, const VertexTag& t) {
         if (!IsMouth(t)) return glm::vec3(0.0f);
-        return Field(p, nostril, {0.012f, 0.016f, 0.02f}) * glm::vec3(0.0f, 0.0035f, 0.0005f) +
-               Field(p, lip, {0.012f, 0.008f, 0.02f}) * glm::vec3(0.0f, 0.001f, 0.0f);
+        // The wing of the nose and the upper lip beside it rise, and the side of the nose
+        // creases in (a shadow along it).
+        const glm::vec3 crease = At(s * 0.013f, 1.625f);
+        return Field(p, nostril, {0.014f, 0.018f, 0.02f}) * glm::vec3(s * 0.0015f, 0.008f, 0.0015f) +
+               Field(p, lip, {0.016f, 0.01f, 0.02f}) * glm::vec3(0.0f, 0.005f, 0.001f) +
+               Field(p, crease, {0.008f, 0.014f, 0.02f}) * glm::vec3(-s * 0.002f, 0.002f, -0.003f);
       });
     }
     case C::kMouthSmileLeft:
@@ -206,13 +219,13 @@ std::vector<glm::vec3> Make(const CharacterGeometry& g, MorphChannel ch) {
       const glm::vec3 cheek = At(s * 0.042f, 1.612f);
       return Deltas(g, [=](const glm::vec3& p, const VertexTag& t) {
         if (!IsMouth(t)) return glm::vec3(0.0f);
-        return Field(p, corner, {0.022f, 0.02f, 0.03f}) * glm::vec3(s * 0.0035f, 0.005f, -0.0015f) +
-               Field(p, cheek, {0.022f, 0.016f, 0.03f}) * glm::vec3(0.0f, 0.0015f, 0.001f);
+        return Field(p, corner, {0.026f, 0.022f, 0.03f}) * glm::vec3(s * 0.007f, 0.01f, -0.003f) +
+               Field(p, cheek, {0.024f, 0.018f, 0.03f}) * glm::vec3(0.0f, 0.003f, 0.002f);
       });
     }
     case C::kMouthFrownLeft:
     case C::kMouthFrownRight:
-      return field(IsMouth, corner, {0.02f, 0.02f, 0.03f}, {s * 0.001f, -0.0045f, 0.0f});
+      return field(IsMouth, corner, {0.022f, 0.022f, 0.03f}, {s * 0.002f, -0.009f, 0.0f});
     case C::kMouthPressLeft:
     case C::kMouthPressRight:
       // Lips squeezed towards the mouth line and flattened back.
@@ -225,13 +238,13 @@ std::vector<glm::vec3> Make(const CharacterGeometry& g, MorphChannel ch) {
       });
     case C::kMouthStretchLeft:
     case C::kMouthStretchRight:
-      return field(IsMouth, corner, {0.024f, 0.024f, 0.03f}, {s * 0.004f, -0.003f, -0.001f});
+      return field(IsMouth, corner, {0.024f, 0.024f, 0.03f}, {s * 0.007f, -0.005f, -0.002f});
     case C::kMouthUpperUpLeft:
     case C::kMouthUpperUpRight: {
       const glm::vec3 lip = At(s * 0.011f, kMouthY + 0.004f);
       return Deltas(g, [=](const glm::vec3& p, const VertexTag& t) {
         if (!IsMouth(t)) return glm::vec3(0.0f);
-        return t.upper * Field(p, lip, {0.016f, 0.016f, 0.03f}) * glm::vec3(0.0f, 0.004f, 0.0005f);
+        return t.upper * Field(p, lip, {0.018f, 0.016f, 0.03f}) * glm::vec3(0.0f, 0.0065f, 0.001f);
       });
     }
     case C::kMouthLowerDownLeft:
@@ -240,12 +253,12 @@ std::vector<glm::vec3> Make(const CharacterGeometry& g, MorphChannel ch) {
       return Deltas(g, [=](const glm::vec3& p, const VertexTag& t) {
         if (!IsMouth(t)) return glm::vec3(0.0f);
         return (1.0f - t.upper) * Field(p, lip, {0.016f, 0.018f, 0.03f}) *
-               glm::vec3(0.0f, -0.004f, 0.0005f);
+               glm::vec3(0.0f, -0.0065f, 0.001f);
       });
     }
     case C::kMouthDimpleLeft:
     case C::kMouthDimpleRight:
-      return field(IsMouth, corner, {0.012f, 0.012f, 0.02f}, {s * 0.0025f, 0.0f, -0.003f});
+      return field(IsMouth, corner, {0.014f, 0.014f, 0.02f}, {s * 0.004f, 0.001f, -0.004f});
     case C::kMouthLeft:
     case C::kMouthRight:
       return field(IsMouth, mouth, {0.042f, 0.026f, 0.035f}, {s * 0.006f, 0.0f, 0.0f});

@@ -199,19 +199,38 @@ try {
                    ['sadness', { emotions: { sadness: 1 } }], ['fear', { emotions: { fear: 1 } }],
                    ['surprise', { emotions: { surprise: 1 } }], ['disgust', { emotions: { disgust: 1 } }],
                    ['pain', { pain: 1 }], ['exhaustion', { fatigue: 1 }]];
+    // Emotions rise in 0.2 s and pain in 0.1 s; fatigue builds over about a minute
+    // (ENL_AFFECT_DESC_DEFAULT): 3 minutes bring it to 95 %.
+    const settle = { exhaustion: 3 * 60 * 60 };
     const none = { emotions: { joy: 0, anger: 0, sadness: 0, fear: 0, surprise: 0, disgust: 0 }, pain: 0, fatigue: 0 };
     await step(240);
     const base = await shot('still_neutral');
     keep('neutral', base);
+    const shots = {};
     for (const [name, body] of looks) {
       await api('/api/control', { id, ...none });
       await step(240);
       await api('/api/control', { id, ...body });
-      await step(240);
+      await step(settle[name] || 240);
       const png = await shot(`still_${name}`);
       keep(name, png);
-      console.log(`still ${name}: differs from neutral by ${meanDiff(base, png, face).toFixed(2)} over the face, ${meanDiff(base, png, mouth).toFixed(2)} at the mouth`);
+      shots[name] = png;
+      const d = meanDiff(base, png, face);
+      console.log(`still ${name}: differs from neutral by ${d.toFixed(2)} over the face, ${meanDiff(base, png, mouth).toFixed(2)} at the mouth`);
+      // Each face must show, not hint: on the first built-in face joy measured 1.0 here,
+      // disgust 1.4 and exhaustion 0.4, and none of the three read.
+      check(d > 1.5, `the ${name} still differs from neutral over the face (> 1.5 of 255)`);
     }
+    // ...and no two read alike.
+    const names = Object.keys(shots);
+    let closest = [Infinity, '', ''];
+    for (let i = 0; i < names.length; ++i)
+      for (let j = i + 1; j < names.length; ++j) {
+        const d = meanDiff(shots[names[i]], shots[names[j]], face);
+        if (d < closest[0]) closest = [d, names[i], names[j]];
+      }
+    console.log(`stills: the closest two are ${closest[1]} and ${closest[2]}, ${closest[0].toFixed(2)} apart over the face`);
+    check(closest[0] > 1, 'every two of the eight stills differ over the face (> 1 of 255)');
     // All nine on one sheet, 3 x 3 in the order above (neutral first), for the docs.
     const cw = Math.min(...crops.map((c) => c.width)), ch = Math.min(...crops.map((c) => c.height));
     const sheet = new PNG({ width: 3 * cw, height: 3 * ch });
