@@ -37,6 +37,20 @@ enl_context* g_context = nullptr;
 enl_rig g_rig{};
 enl_rig g_other_rig{};  // a second rig: characters on it are refused by g_rig's maps
 enl_expressions g_expressions{};
+// A rig read from a tiny glTF file (one triangle, one morph target, a head and two eyes):
+// scenes of its characters are cheap to write, where the built-in character's whole mesh
+// takes ~1 s to assemble under ASan.
+enl_rig g_tiny_rig{};
+constexpr const char* kTinyGltf = R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+  "nodes": [{"name": "Root", "children": [1, 2]}, {"name": "Head", "translation": [0, 1.6, 0], "children": [3, 4]},
+            {"name": "Face", "mesh": 0}, {"name": "LeftEye", "translation": [0.03, 0, 0.1]},
+            {"name": "RightEye", "translation": [-0.03, 0, 0.1]}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "targets": [{"POSITION": 1}]}], "weights": [0],
+              "extras": {"targetNames": ["eyeBlinkLeft"]}}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+                {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [0, 0.1, 0]}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36}],
+  "buffers": [{"byteLength": 72, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAM3MzD0AAAAA"}]})";
 std::vector<enl_rig_bone> g_bones;  // g_rig's bones, for checking bulk reads
 
 constexpr const char* kProfiles[] = {
@@ -97,6 +111,7 @@ struct State {
   std::vector<enl_profile> profiles;
   std::vector<MadeMap> maps;     // alive or destroyed
   std::vector<enl_rig> made_on;  // the rig of each of `made`
+  bool wrote_scene = false;      // one scene write per input (RecordScene)
   /// The rig a character was made on; the zero handle for a made-up one.
   enl_rig RigOf(enl_character c) const {
     for (size_t k = 0; k < made.size(); ++k)
@@ -486,13 +501,30 @@ void BulkSet(Reader& r, State& s) {
 // Records up to three characters (live, stale or made up) for a few frames and writes them
 // as one scene with made-up names, matrices (often not finite) and paths (a writable file,
 // a folder, a missing folder, empty, NULL). An accepted scene is a whole GLB of the length
-// its header says; a refused one is one of the documented codes.
+// its header says; a refused one is one of the documented codes. A write assembles the
+// built-in character's whole mesh and 52 targets (~0.1 s under ASan): one per input, so
+// that the other calls keep their rate.
 void RecordScene(Reader& r, State& s) {
+  if (s.wrote_scene) return;
+  s.wrote_scene = true;
+  // Mostly characters of their own on the tiny rig (destroyed below); one in eight scenes
+  // records the input's characters instead, the built-in ones among them.
+  const bool own = (r.U8() & 7) != 0;
+  enl_character mine[3] = {};
   enl_recorder* recorders[3] = {};
   const uint32_t wanted = r.U8() % 4;
   uint32_t made = 0;
-  for (uint32_t k = 0; k < wanted; ++k)
-    if (enl_recorder_create(g_context, s.Pick(r), &recorders[made]) == ENL_OK) ++made;
+  for (uint32_t k = 0; k < wanted; ++k) {
+    enl_character c = s.Pick(r);
+    if (own) {
+      enl_character_desc d{};
+      d.rig = g_tiny_rig;
+      d.seed = 2 * k + 1;
+      if (enl_character_create(g_context, &d, &mine[k]) != ENL_OK) Violation("a tiny-rig character was refused", k);
+      c = mine[k];
+    }
+    if (enl_recorder_create(g_context, c, &recorders[made]) == ENL_OK) ++made;
+  }
   for (uint32_t f = r.U8() % 4; f > 0; --f) {
     for (uint32_t k = 0; k < made; ++k) enl_recorder_capture(recorders[k]);
     enl_context_update(g_context, r.Float());
@@ -535,6 +567,8 @@ void RecordScene(Reader& r, State& s) {
   }
   std::remove(file.c_str());
   for (enl_recorder* rec : recorders) enl_recorder_destroy(rec);
+  for (enl_character c : mine)
+    if (c.id) enl_character_destroy(g_context, c);
 }
 
 void Step(Reader& r, State& s) {
@@ -787,6 +821,15 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     std::fprintf(stderr, "fuzz_api: setup failed: %s\n", enl_last_error());
     std::abort();
   }
+  const std::string tiny = "/tmp/enliven_fuzz_api_tiny_" + std::to_string(getpid()) + ".gltf";
+  FILE* out = std::fopen(tiny.c_str(), "wb");
+  const bool wrote = out && std::fputs(kTinyGltf, out) >= 0;
+  if (out) std::fclose(out);
+  if (!wrote || enl_rig_create_from_file(g_context, tiny.c_str(), &g_tiny_rig) != ENL_OK) {
+    std::fprintf(stderr, "fuzz_api: the tiny rig: %s\n", enl_last_error());
+    std::abort();
+  }
+  // The recorder reads the source again when it writes: the file stays for the process.
   g_bones.resize(bones);
   for (uint32_t b = 0; b < bones; ++b)
     if (enl_rig_get_bone(g_context, g_rig, b, &g_bones[b]) != ENL_OK) std::abort();
