@@ -167,8 +167,15 @@ void ReadPoseTiny(Reader& r, enl_character c) {
   const bool exact = cap == 4 && enl_character_get_morph_count(g_context, c, &n) == ENL_OK;
   std::vector<float> w((exact ? n : cap) + 1, -7.0f);
   const uint32_t use = exact ? n : cap;
-  if (enl_character_get_morph_weights(g_context, c, use ? w.data() : nullptr, use) == ENL_OK)
-    enliven::fuzz::CheckWeights(w.data(), use);
+  // An accepted read writes one weight per morph target (the tiny rig has one, fewer than
+  // a buffer may hold); the rest of the buffer stays as it was.
+  if (enl_character_get_morph_weights(g_context, c, use ? w.data() : nullptr, use) == ENL_OK) {
+    if (enl_character_get_morph_count(g_context, c, &n) != ENL_OK || n > use)
+      Violation("a morph read was accepted into a buffer smaller than the count", use);
+    enliven::fuzz::CheckWeights(w.data(), n);
+    for (uint32_t k = n; k < use; ++k)
+      if (w[k] != -7.0f) Violation("morph read wrote past the morph count", w[k]);
+  }
   if (w[use] != -7.0f) Violation("morph read wrote past its capacity", w[use]);
 
   uint32_t bn = 0;
@@ -177,8 +184,11 @@ void ReadPoseTiny(Reader& r, enl_character c) {
   std::vector<enl_bone_pose> p(buse + 1);
   p[buse].bone_index = 0xdeadbeef;
   const int32_t space = static_cast<int32_t>(r.U8() % 4) - 1;
-  if (enl_character_get_bone_poses(g_context, c, space, buse ? p.data() : nullptr, buse) == ENL_OK)
-    enliven::fuzz::CheckBonePoses(p.data(), buse);
+  if (enl_character_get_bone_poses(g_context, c, space, buse ? p.data() : nullptr, buse) == ENL_OK) {
+    if (enl_character_get_bone_count(g_context, c, &bn) != ENL_OK || bn > buse)
+      Violation("a bone read was accepted into a buffer smaller than the count", buse);
+    enliven::fuzz::CheckBonePoses(p.data(), bn);
+  }
   if (p[buse].bone_index != 0xdeadbeef) Violation("bone read wrote past its capacity", 0);
 }
 
