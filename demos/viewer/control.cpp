@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include "control.h"
 
-#include <cmath>
+#include <cstdio>
 
 #include "enliven/enliven.h"
 
@@ -18,7 +18,9 @@ bool ReadFloat(const json& v, const std::string& key, double lo, double hi, floa
   }
   const double x = v.get<double>();
   if (!(x >= lo && x <= hi)) {
-    *error = key + ": " + std::to_string(x) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    char text[96];
+    std::snprintf(text, sizeof text, ": %g is outside [%g, %g]", x, lo, hi);
+    *error = key + text;
     return false;
   }
   *out = static_cast<float>(x);
