@@ -22,7 +22,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <string>
 #include <vector>
@@ -547,7 +549,8 @@ void RecordScene(Reader& r, State& s) {
   }
   float matrices[48];
   for (int k = 0; k < 48; ++k) matrices[k] = (r.U8() & 1) ? r.Float() : (k % 16) % 5 == 0 ? 1.0f : 0.0f;
-  static const std::string file = "/tmp/enliven_fuzz_api_" + std::to_string(getpid()) + ".glb";
+  static const std::string file =
+      (std::filesystem::temp_directory_path() / ("enliven_fuzz_api_" + std::to_string(getpid()) + ".glb")).string();
   const char* paths[] = {file.c_str(), "/tmp", "/nonexistent/dir/scene.glb", "", nullptr};
   const char* path = paths[r.U8() % 5];
   const uint32_t count = r.U8() % 4;  // past `made`: NULL recorders
@@ -831,7 +834,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     std::fprintf(stderr, "fuzz_api: setup failed: %s\n", enl_last_error());
     std::abort();
   }
-  const std::string tiny = "/tmp/enliven_fuzz_api_tiny_" + std::to_string(getpid()) + ".gltf";
+  static const std::string tiny =
+      (std::filesystem::temp_directory_path() / ("enliven_fuzz_api_tiny_" + std::to_string(getpid()) + ".gltf")).string();
   FILE* out = std::fopen(tiny.c_str(), "wb");
   const bool wrote = out && std::fputs(kTinyGltf, out) >= 0;
   if (out) std::fclose(out);
@@ -839,7 +843,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     std::fprintf(stderr, "fuzz_api: the tiny rig: %s\n", enl_last_error());
     std::abort();
   }
-  // The recorder reads the source again when it writes: the file stays for the process.
+  // The recorder reads the source again when it writes: the file stays until the exit.
+  std::atexit([] { std::remove(tiny.c_str()); });
   g_bones.resize(bones);
   for (uint32_t b = 0; b < bones; ++b)
     if (enl_rig_get_bone(g_context, g_rig, b, &g_bones[b]) != ENL_OK) std::abort();
