@@ -96,7 +96,8 @@ json LiveScene::SceneJson() const {
     const auto& c = characters[i];
     json j;
     j["id"] = scenario_->characters[i].id;
-    j["model"] = "/models/" + std::to_string(model_index_[i]) + ".glb";
+    // No model URL when Load baked none (an empty cache folder).
+    j["model"] = i < model_index_.size() ? json("/models/" + std::to_string(model_index_[i]) + ".glb") : json(nullptr);
     j["position"] = c.position;
     j["yaw_deg"] = c.yaw_deg;
     j["scale"] = c.scale;

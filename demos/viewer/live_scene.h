@@ -24,7 +24,8 @@ class LiveScene {
   /// Plays `scenario`, which must outlive this, and bakes each distinct rig's rest pose
   /// into a GLB under `cache_dir` (the page loads those: the built-in character has no file
   /// of its own, and a .gltf's external buffers come embedded); an empty `cache_dir` bakes
-  /// nothing (ModelFiles() stays empty: the tests and the fuzz target). False with `*error`.
+  /// nothing (ModelFiles() stays empty and SceneJson's model URLs are null: the tests
+  /// and the fuzz target). False with `*error`.
   bool Load(const enliven::scenario::Scenario& scenario, const std::string& cache_dir,
             std::string* error);
 

@@ -83,6 +83,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   viewer::LiveScene scene;
   std::string error;
   if (!scene.Load(Scene(), "", &error)) enliven::fuzz::Violation("the fuzz scene does not load", 0);
+  if (scene.SceneJson()["characters"].size() != 2) enliven::fuzz::Violation("the scene lists its characters", 0);
   if (body.is_array() && !body.empty() && body[0].is_object()) {
     size_t posts = 0;
     for (const json& post : body)

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -120,7 +121,8 @@ TEST(Control, ARefusedPostChangesNothing) {
   const Scenario s = Load("two_npcs_talking.json");
   viewer::LiveScene scene;
   std::string error;
-  ASSERT_TRUE(scene.Load(s, CacheDir(), &error)) << error;
+  ASSERT_TRUE(scene.Load(s, "", &error)) << error;  // no models baked...
+  EXPECT_TRUE(scene.SceneJson()["characters"][1]["model"].is_null());  // ...and none named
   viewer::ControlRequest q;
   ASSERT_TRUE(viewer::ParseControl(Post(R"({"id": "a", "fatigue": 0.25, "emotions": {"joy": 0.5},
       "conversation": "speaking", "lod": 1, "target": [1, 1.6, 2]})"), &q, &error)) << error;
@@ -165,29 +167,40 @@ TEST(Control, ARefusedPostChangesNothing) {
     EXPECT_EQ(after[key], before[key]) << key;
 }
 
+// Degrees between where the character looks (the C API's gaze) and `point`.
+float GazeErrorDeg(const viewer::LiveScene& scene, size_t i, const float point[3]) {
+  enl_gaze_state g{};
+  EXPECT_EQ(enl_character_get_gaze(scene.live().context(), scene.live().characters()[i].handle, &g), ENL_OK);
+  float to[3], dot = 0, len = 0;
+  for (int k = 0; k < 3; ++k) to[k] = point[k] - g.origin[k], len += to[k] * to[k];
+  for (int k = 0; k < 3; ++k) dot += g.direction[k] * to[k];
+  return std::acos(std::clamp(dot / std::sqrt(len), -1.0f, 1.0f)) * 57.2957795f;
+}
+
 // The page's target replaces the timeline's moving one (here: the other character's
-// eyes), and null lets go.
+// eyes): the gaze leaves the other's eyes for the page's point; null lets go.
 TEST(Control, ThePagesTargetReplacesTheTimelines) {
   const Scenario s = Load("two_npcs_talking.json");
   viewer::LiveScene scene;
   std::string error;
   ASSERT_TRUE(scene.Load(s, CacheDir(), &error)) << error;
-  for (int f = 0; f < 120; ++f) ASSERT_TRUE(scene.Step(1.0f / 60.0f, &error)) << error;
-  const auto& b = scene.live().characters()[1];
-  const auto& a = scene.live().characters()[0];
-  ASSERT_TRUE(a.inputs.has_target);
-  EXPECT_NEAR(a.inputs.target[0], b.eyes[0], 0.05f);  // a looks at b's eyes
+  for (int f = 0; f < 180; ++f) ASSERT_TRUE(scene.Step(1.0f / 60.0f, &error)) << error;
+  const float* b_eyes = scene.live().characters()[1].eyes;
+  EXPECT_LT(GazeErrorDeg(scene, 0, b_eyes), 5.0f);  // a looks at b's eyes
+  // a stands at the origin turned 30 degrees; b is at +Z. The page's point is 1.5 m away
+  // on a's other side, 60 degrees from b.
+  const float point[3] = {1.3f, 1.6f, 0.75f};
   viewer::ControlRequest q;
-  ASSERT_TRUE(viewer::ParseControl(Post(R"({"id": "a", "target": [5, 1.5, 3]})"), &q, &error));
+  ASSERT_TRUE(viewer::ParseControl(Post(R"({"id": "a", "target": [1.3, 1.6, 0.75]})"), &q, &error));
   ASSERT_TRUE(scene.Control(q, &error)) << error;
-  for (int f = 0; f < 60; ++f) ASSERT_TRUE(scene.Step(1.0f / 60.0f, &error)) << error;
-  EXPECT_EQ(a.inputs.target[0], 5.0f);
+  for (int f = 0; f < 90; ++f) ASSERT_TRUE(scene.Step(1.0f / 60.0f, &error)) << error;
+  EXPECT_LT(GazeErrorDeg(scene, 0, point), 5.0f);
+  EXPECT_GT(GazeErrorDeg(scene, 0, scene.live().characters()[1].eyes), 40.0f);
   ASSERT_TRUE(viewer::ParseControl(Post(R"({"id": "a", "target": null})"), &q, &error));
   ASSERT_TRUE(scene.Control(q, &error)) << error;
   ASSERT_TRUE(scene.Step(1.0f / 60.0f, &error)) << error;
-  EXPECT_FALSE(a.inputs.has_target);
   enl_gaze_state gaze{};
-  ASSERT_EQ(enl_character_get_gaze(scene.live().context(), a.handle, &gaze), ENL_OK);
+  ASSERT_EQ(enl_character_get_gaze(scene.live().context(), scene.live().characters()[0].handle, &gaze), ENL_OK);
   EXPECT_FALSE(gaze.has_target);
 }
 
