@@ -200,36 +200,26 @@ bool LiveScenario::ApplyTo(const Event& e, int32_t index, Character& live, std::
     *message = LastError(what);
     return false;
   };
+  const auto i = static_cast<size_t>(index);
   switch (e.kind) {
     case K::kState:
-      for (const auto& [state, value] : e.values) {
-        if (!call(enl_character_set_state(context_, c, state, value), "state")) return false;
-        live.inputs.SetState(state, value);
-      }
+      for (const auto& [state, value] : e.values)
+        if (!call(SetState(i, state, value), "state")) return false;
       return true;
     case K::kEmotion:
-      for (const auto& [emotion, value] : e.values) {
-        if (!call(enl_character_set_emotion(context_, c, emotion, value), "emotion")) return false;
-        live.inputs.emotion[emotion] = value;
-      }
+      for (const auto& [emotion, value] : e.values)
+        if (!call(SetEmotion(i, emotion, value), "emotion")) return false;
       return true;
     case K::kConversation:
-      live.inputs.conversation = e.mode;
-      return call(enl_character_set_conversation_mode(context_, c, e.mode), "conversation");
+      return call(SetConversation(i, e.mode), "conversation");
     case K::kTarget:
-      live.moving_target = nullptr;
       if (e.relative_target) {
         float p[3];
         RelativeTarget(e, live, p);
-        live.inputs.has_target = true;
-        std::copy(p, p + 3, live.inputs.target);
-        return call(enl_character_set_attention_target(context_, c, p), "target");
+        return call(SetTarget(i, p), "target");
       }
-      if (e.path.empty() && e.target_character.empty()) {
-        live.inputs.has_target = true;
-        std::copy(e.point.begin(), e.point.end(), live.inputs.target);
-        return call(enl_character_set_attention_target(context_, c, e.point.data()), "target");
-      }
+      if (e.path.empty() && e.target_character.empty()) return call(SetTarget(i, e.point.data()), "target");
+      live.moving_target = nullptr;  // even when refused below: the event replaces the last
       if (!e.target_character.empty() && Index(e.target_character) == index) {
         *message = "a character cannot look at its own eyes";
         return false;
@@ -239,9 +229,7 @@ bool LiveScenario::ApplyTo(const Event& e, int32_t index, Character& live, std::
       live.move_start = now_;
       return true;
     case K::kClearTarget:
-      live.moving_target = nullptr;
-      live.inputs.has_target = false;
-      return call(enl_character_clear_attention_target(context_, c), "clear target");
+      return call(SetTarget(i, nullptr), "clear target");
     case K::kBlink:
       return call(enl_character_request_blink(context_, c), "blink");
     case K::kWink:
@@ -267,9 +255,7 @@ bool LiveScenario::ApplyTo(const Event& e, int32_t index, Character& live, std::
     case K::kWander:
       return call(enl_character_set_gaze_wander(context_, c, e.a, e.b), "wander");
     case K::kLod:
-      if (!call(enl_character_set_lod(context_, c, e.mode), "lod")) return false;
-      live.lod = e.mode;
-      return true;
+      return call(SetLod(i, e.mode), "lod");
     case K::kIdleNoise:
       return call(enl_character_set_idle_noise(context_, c, e.a, e.b), "idle noise");
     case K::kProfile: {

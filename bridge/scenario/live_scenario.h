@@ -42,9 +42,10 @@ class LiveScenario {
     int32_t lod = ENL_LOD_FULL;
     std::array<float, 3> position{0, 0, 0};
     float yaw_deg = 0, scale = 1;
-    /// As the C API reported them after the last update: the eyes' midpoint and the root's
-    /// placement (what relative targets, awareness radii and character targets use).
+    /// The eyes' midpoint as the C API reported it after the last update (what relative
+    /// targets, awareness radii and character targets use).
     float eyes[3] = {0, 0, 0};
+    /// The root placement last given to the C API (PlacementMatrix of the three above).
     float world[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     const Event* moving_target = nullptr;  ///< A path or another character's eyes.
     int32_t target_character = -1;
@@ -77,8 +78,8 @@ class LiveScenario {
   const std::vector<EventFailure>& event_failures() const { return event_failures_; }
   size_t events_applied() const { return events_applied_; }
 
-  // What a caller steering the scene (the viewer's page) sets, through the C API and into
-  // the character's inputs, as an event would. Each returns the C API's result.
+  // Through the C API and into the character's inputs: what the timeline's events set, and
+  // a caller steering the scene (the viewer's page) too. Each returns the C API's result.
   enl_result SetState(size_t i, int32_t state, float value);
   enl_result SetEmotion(size_t i, int32_t emotion, float value);
   enl_result SetConversation(size_t i, int32_t mode);

@@ -62,10 +62,10 @@ class Runner {
  private:
   bool Play(std::string* error) {
     if (!live_.Load(s_, error)) return false;
-    for (const LiveScenario::Character& c : live_.characters()) {
+    for (size_t i = 0; i < live_.characters().size(); ++i) {
       CharacterTrace trace;
-      trace.id = s_.characters[out_->trace.characters.size()].id;
-      trace.rig = c.rig_info;
+      trace.id = s_.characters[i].id;
+      trace.rig = live_.characters()[i].rig_info;
       enl_context_get_gaze_desc(live_.context(), &trace.gaze_desc);
       out_->trace.characters.push_back(std::move(trace));
     }

@@ -6,7 +6,6 @@
 // the scenario's frame times and records every character's pose (trace.h). What an
 // event's call refuses is kept as an event failure, not a crash.
 
-#include <array>
 #include <functional>
 #include <string>
 #include <vector>
