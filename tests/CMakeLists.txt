@@ -85,6 +85,8 @@ target_compile_definitions(animation_tests PRIVATE ENLIVEN_GLTFPACK_DEFAULT="${_
 enliven_test_binary(mood_tests mood enliven_mood)
 # The runtime as a C++ engine links it: without the C API (tests/runtime).
 enliven_test_binary(runtime_tests runtime enliven_runtime)
+# The lane-parallel passes are compared width by width through their private header.
+target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/bridge/runtime/src)
 enliven_test_binary(bridge_tests bridge enliven)
 # Jobs of the character runtime tested on their own (the face retarget's VRM rules).
 target_include_directories(bridge_tests PRIVATE ${PROJECT_SOURCE_DIR}/bridge/src)

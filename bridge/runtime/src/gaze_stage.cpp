@@ -9,6 +9,7 @@
 #include <glm/matrix.hpp>
 
 #include "enliven/runtime/pose_buffers.h"
+#include "gaze_pose_pass.h"
 #include "enliven/runtime/rig_entry.h"
 #include "enliven/runtime/pose_math.h"
 
@@ -30,13 +31,6 @@ template <typename V>
 void Remove(V& v, uint32_t i) {
   if (i + 1 != v.size()) v[i] = std::move(v.back());
   v.pop_back();
-}
-
-// tan(x) for 0 <= x <= 0.35 rad (half a vergence angle): series to x^9, error < 1e-7.
-float TanSmall(float x) {
-  const float x2 = x * x;
-  return x * (1.0f + x2 * (1.0f / 3.0f + x2 * (2.0f / 15.0f + x2 * (17.0f / 315.0f +
-                                                                     x2 * (62.0f / 2835.0f)))));
 }
 
 // The character's facing carried into P: forward, up and side (= up x forward).
@@ -245,121 +239,140 @@ void GazeStage::Run(uint32_t first, uint32_t count, float dt, std::span<PoseBuff
       .Run();
 
   // 4. The pose: neck and head from the job (with their scaled idle noise), each eye aimed
-  //    from where it now is at the fixation point, blinks for large shifts.
-  for (uint32_t i = first; i < first + count; ++i) {
+  //    from where it now is at the fixation point (gaze_pose_pass.h, 8 characters at a
+  //    time), then blinks for large shifts.
+  GazePoseConstants pc{};
+  pc.vergence_step = s.vergence_speed * step;
+  pc.eye_range_max = s.eye_range_max;
+  pc.max_eye_step = (s.gaze.eye_max_speed + s.vergence_speed) * step;
+  pc.lid_follow_down = s.lid_follow_down;
+  pc.eye_pitch_down_limit = s.gaze.eye_pitch_down_limit;
+  pc.lid_follow_up = s.lid_follow_up;
+  pc.eye_pitch_up_limit = s.gaze.eye_pitch_up_limit;
+  pc.cos_on_target = std::cos(s.on_target_tolerance);
+  GazePoseBlock block{};
+  uint32_t lane_of[kGazeBlock];
+  int lanes = 0;
+  // One character's inputs and state into lane l.
+  auto gather = [&](uint32_t i, int l) {
     const GazeInput& in = input_[i];
-    PoseBuffers& pose = poses[i];
+    const PoseBuffers& pose = poses[i];
     const GazeBinding& g = pose.rig->gaze;
     const animation::GazeOutput& o = gaze_out_[i];
-    const animation::LookAtTracker& tr = tracker_[i];
     const animation::IdleNoiseOutput& n = noise[i];
     GazeFrame& f = frame_[i];
-    const auto lod = static_cast<Lod>(lods[i]);
-    // Off screen only the state moves on: the shift blinks below (they are part of the
-    // blink rhythm); the eyes, head and neck are aimed again when the pose is next written.
-    if (lod == Lod::kOffScreen) {
-      f.tracking = tr.influence;
-      f.reachable = in.has_target && solution_[i].reachable ? 1 : 0;
-      TriggerShiftBlink(i, blink_requests[i]);
-      continue;
+    GazePoseBlock& b = block;
+    b.neck_yaw[l] = o.neck_yaw;
+    b.neck_pitch[l] = o.neck_pitch;
+    b.head_yaw[l] = o.head_yaw;
+    b.head_pitch[l] = o.head_pitch;
+    b.gaze_yaw[l] = o.gaze_yaw;
+    b.gaze_pitch[l] = o.gaze_pitch;
+    b.noise_scale[l] = 1.0f - (1.0f - s.tracking_noise_scale) * tracker_[i].influence;
+    for (int c = 0; c < 3; ++c) {
+      b.neck_noise[c][l] = n.neck_rad[c];
+      b.head_noise[c][l] = n.head_rad[c];
+      b.facing_forward[c][l] = in.facing.forward[c];
+      b.facing_up[c][l] = in.facing.up[c];
+      b.neck_pivot[c][l] = g.neck_pivot[c];
+      b.head_pivot[c][l] = g.head_pivot[c];
+      b.eye[0][c][l] = g.eye[0][c];
+      b.eye[1][c][l] = g.eye[1][c];
+      b.eye_mid[c][l] = g.eye_mid[c];
     }
-    const Axes a = AxesInP(g, in.facing);
-
-    const float k = 1.0f - (1.0f - s.tracking_noise_scale) * tr.influence;
-    const glm::quat neck_noise =
-        SmallRotation(k * n.neck_rad[0], k * n.neck_rad[1], k * n.neck_rad[2]);
-    const glm::quat head_noise =
-        SmallRotation(k * n.head_rad[0], k * n.head_rad[1], k * n.head_rad[2]);
-    // Noise is in each bone's own frame; the chain's rotations are in P.
-    const bool plain = g.frames_identity != 0;
-    auto to_p = [&](GazeJoint j, const glm::quat& q) {
-      return plain ? q : g.frame[j] * q * glm::conjugate(g.frame[j]);
-    };
-    auto to_bone = [&](GazeJoint j, const glm::quat& q) {
-      return plain ? q : InFrame(g.frame[j], q);
-    };
-    const glm::quat qn = YawPitchRotationFast(o.neck_yaw, o.neck_pitch, a.up, a.side) *
-                         to_p(kGazeNeck, neck_noise);
-    const glm::quat qh = YawPitchRotationFast(o.head_yaw, o.head_pitch, a.up, a.side) *
-                         to_p(kGazeHead, head_noise);
-    // Without a neck bone the head takes the neck's turn too (about its own pivot).
-    const glm::quat identity(1.0f, 0.0f, 0.0f, 0.0f);
-    const glm::quat neck_applied = g.bound[kGazeNeck] ? qn : identity;
-    const glm::quat head_total = g.bound[kGazeHead] ? qn * qh : neck_applied;
-    pose.offsets[g.slot[kGazeNeck]].rotation = to_bone(kGazeNeck, qn);
-    pose.offsets[g.slot[kGazeHead]].rotation =
-        to_bone(kGazeHead, g.bound[kGazeNeck] ? qh : qn * qh);
-
+    b.parent_rotation[0][l] = g.parent_rotation.w;
+    b.parent_rotation[1][l] = g.parent_rotation.x;
+    b.parent_rotation[2][l] = g.parent_rotation.y;
+    b.parent_rotation[3][l] = g.parent_rotation.z;
+    b.half_ipd[l] = 0.5f * g.ipd;
     // Vergence: the angle between the eyes moves towards the fixation distance's at the
     // vergence speed; the fixation point lies along the job's gaze at that distance.
-    const bool tracking = gaze_drives_[i].has_target != 0;
-    glm::vec3 target_p(0.0f);
-    float goal_distance = s.idle_fixation;
     // Without vergence (a distant character) the eyes converge at the idle distance and
     // the time on target is not measured: no inverse of the chain's frame.
-    const bool vergence_on = lod == Lod::kFull;
+    const bool tracking = gaze_drives_[i].has_target != 0;
+    const bool vergence_on = static_cast<Lod>(lods[i]) == Lod::kFull;
+    glm::vec3 target_p(0.0f);
+    float goal_distance = s.idle_fixation;
     if (tracking && vergence_on) {
       target_p = glm::vec3(glm::inverse(ChainParentWorldOf(in, g, pose)) * glm::vec4(in.target, 1.0f));
       goal_distance = std::max(glm::length(target_p - g.eye_mid), s.near_point);
     }
-    const float half_ipd = 0.5f * g.ipd;
-    const float goal_vergence = 2.0f * animation::Atan2Fast(half_ipd, goal_distance);
-    float& vergence = vergence_[i];
-    vergence += std::clamp(goal_vergence - vergence, -s.vergence_speed * step,
-                           s.vergence_speed * step);
-    const float fixation =
-        vergence > 1e-6f ? half_ipd / TanSmall(0.5f * vergence) : goal_distance;
-    const glm::vec3 gaze_p =
-        YawPitchDirection(o.gaze_yaw, o.gaze_pitch, a.forward, a.up, a.side);
-    const glm::vec3 fixation_point = g.eye_mid + fixation * gaze_p;
-
-    const glm::vec3 head_pivot = g.neck_pivot + neck_applied * (g.head_pivot - g.neck_pivot);
-    const glm::quat to_head = glm::conjugate(head_total);
-    glm::vec3 looked(0.0f);
-    glm::vec3 eye_mid(0.0f);
-    const int eye_mode = in.eye_output == EyeOutput::kAuto
-                             ? (g.has_eye_bones ? 1 : 2)
-                             : static_cast<int>(in.eye_output);
+    b.goal_distance[l] = goal_distance;
+    for (int c = 0; c < 3; ++c) b.target_p[c][l] = target_p[c];
+    b.can_be_on_target[l] = tracking && vergence_on ? 1 : 0;
+    // Noise is in each bone's own frame; the chain's rotations are in P.
+    b.plain[l] = g.frames_identity != 0 ? 1 : 0;
+    if (!g.frames_identity) {
+      pc.any_frames = 1;
+      for (int j = 0; j < kGazeJointCount; ++j) {
+        b.frame[j][0][l] = g.frame[j].w;
+        b.frame[j][1][l] = g.frame[j].x;
+        b.frame[j][2][l] = g.frame[j].y;
+        b.frame[j][3][l] = g.frame[j].z;
+      }
+    }
+    // Without a neck bone the head takes the neck's turn too (about its own pivot).
+    b.neck_bound[l] = g.bound[kGazeNeck] ? 1 : 0;
+    b.head_bound[l] = g.bound[kGazeHead] ? 1 : 0;
+    const int eye_mode = in.eye_output == EyeOutput::kAuto ? (g.has_eye_bones ? 1 : 2)
+                                                           : static_cast<int>(in.eye_output);
     f.eye_bones = (eye_mode & 1) ? 1 : 0;
     f.eye_morphs = (eye_mode & 2) ? 1 : 0;
-    const float max_eye_step = (s.gaze.eye_max_speed + s.vergence_speed) * step;
+    b.eye_bones[l] = f.eye_bones;
+    b.vergence[l] = vergence_[i];
     for (int e = 0; e < 2; ++e) {
-      const glm::vec3 eye = head_pivot + head_total * (g.eye[e] - g.head_pivot);
-      eye_mid += 0.5f * eye;
-      const glm::vec3 v = to_head * (fixation_point - eye);
-      const float x = glm::dot(v, a.side), y = glm::dot(v, a.up), z = glm::dot(v, a.forward);
-      float yaw = std::clamp(animation::Atan2Fast(x, z), -s.eye_range_max, s.eye_range_max);
-      float pitch = std::clamp(animation::Atan2Fast(y, std::sqrt(x * x + z * z)),
-                               -s.eye_range_max, s.eye_range_max);
-      // Each eye within the conjugate speed plus vergence: its own aim also moves with the
-      // parallax of a near target while the head turns, which the job does not see.
-      const float dy = yaw - f.eye_yaw[e], dp = pitch - f.eye_pitch[e];
-      const float moved = std::sqrt(dy * dy + dp * dp);
-      if (moved > max_eye_step) {
-        const float keep = max_eye_step / moved;
-        yaw = f.eye_yaw[e] + keep * dy;
-        pitch = f.eye_pitch[e] + keep * dp;
-      }
-      f.eye_yaw[e] = yaw;
-      f.eye_pitch[e] = pitch;
-      const glm::quat eye_rot = YawPitchRotationFast(yaw, pitch, a.up, a.side);
-      looked += head_total * (eye_rot * a.forward);
-      const GazeJoint joint = e == 0 ? kGazeLeftEye : kGazeRightEye;
-      pose.offsets[g.slot[joint]].rotation = f.eye_bones ? to_bone(joint, eye_rot) : identity;
-      f.lid_down[e] =
-          s.lid_follow_down * std::clamp(-pitch / s.gaze.eye_pitch_down_limit, 0.0f, 1.0f);
-      f.lid_up[e] = s.lid_follow_up * std::clamp(pitch / s.gaze.eye_pitch_up_limit, 0.0f, 1.0f);
+      b.eye_yaw[e][l] = f.eye_yaw[e];
+      b.eye_pitch[e][l] = f.eye_pitch[e];
     }
-    f.direction_p = glm::normalize(looked);
-    f.eye_mid_p = eye_mid;
-    f.tracking = tr.influence;
-    f.reachable = in.has_target && solution_[i].reachable ? 1 : 0;
-    const bool on_target =
-        tracking && vergence_on &&
-        glm::dot(f.direction_p, glm::normalize(target_p - eye_mid)) >= std::cos(s.on_target_tolerance);
-    f.time_on_target = on_target ? f.time_on_target + dt : 0.0f;
-    TriggerShiftBlink(i, blink_requests[i]);
+  };
+  // Lane l's results into its character's pose, state and frame.
+  auto scatter = [&](int l) {
+    const uint32_t i = lane_of[l];
+    const GazePoseBlock& b = block;
+    PoseBuffers& pose = poses[i];
+    const GazeBinding& g = pose.rig->gaze;
+    GazeFrame& f = frame_[i];
+    auto quat = [&](int j) {
+      return glm::quat(b.rotation[j][0][l], b.rotation[j][1][l], b.rotation[j][2][l],
+                       b.rotation[j][3][l]);
+    };
+    // In the joints' order: unbound joints share the scratch slot.
+    pose.offsets[g.slot[kGazeNeck]].rotation = quat(kGazeNeck);
+    pose.offsets[g.slot[kGazeHead]].rotation = quat(kGazeHead);
+    pose.offsets[g.slot[kGazeLeftEye]].rotation = quat(kGazeLeftEye);
+    pose.offsets[g.slot[kGazeRightEye]].rotation = quat(kGazeRightEye);
+    vergence_[i] = b.vergence[l];
+    for (int e = 0; e < 2; ++e) {
+      f.eye_yaw[e] = b.eye_yaw[e][l];
+      f.eye_pitch[e] = b.eye_pitch[e][l];
+      f.lid_down[e] = b.lid_down[e][l];
+      f.lid_up[e] = b.lid_up[e][l];
+    }
+    f.direction_p = glm::vec3(b.direction[0][l], b.direction[1][l], b.direction[2][l]);
+    f.eye_mid_p = glm::vec3(b.eye_mid_now[0][l], b.eye_mid_now[1][l], b.eye_mid_now[2][l]);
+    f.time_on_target = b.on_target[l] != 0.0f ? f.time_on_target + dt : 0.0f;
+  };
+  auto run_block = [&]() {
+    // Idle lanes repeat the first character: their results are dropped.
+    for (int l = lanes; l < kGazeBlock; ++l) gather(lane_of[0], l);
+    RunGazePosePass(block, pc);
+    for (int l = 0; l < lanes; ++l) scatter(l);
+    lanes = 0;
+    pc.any_frames = 0;
+  };
+  for (uint32_t i = first; i < first + count; ++i) {
+    GazeFrame& f = frame_[i];
+    f.tracking = tracker_[i].influence;
+    f.reachable = input_[i].has_target && solution_[i].reachable ? 1 : 0;
+    // Off screen only the state moves on: the shift blinks below (they are part of the
+    // blink rhythm); the eyes, head and neck are aimed again when the pose is next written.
+    if (static_cast<Lod>(lods[i]) == Lod::kOffScreen) continue;
+    lane_of[lanes] = i;
+    gather(i, lanes++);
+    if (lanes == kGazeBlock) run_block();
   }
+  if (lanes > 0) run_block();
+  for (uint32_t i = first; i < first + count; ++i) TriggerShiftBlink(i, blink_requests[i]);
 }
 
 void GazeStage::TriggerShiftBlink(uint32_t i, uint8_t& blink_request) {
