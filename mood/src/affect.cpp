@@ -39,8 +39,18 @@ void Step(float& x, float target, float lo, float hi, const Lag& lag) {
   const float goal = Target(target, x, lo, hi);
   const float gap = goal - x;
   const float step = gap * (gap > 0.0f ? lag.rise : lag.fall);
+  float next = x + std::clamp(step, -lag.max_step, lag.max_step);
+  // The step rounded away (the lag stalled short of its goal): go the rest of the way.
+  if (next == x && step != 0.0f) next = x + std::clamp(gap, -lag.max_step, lag.max_step);
   // The clamp catches a rounding ulp past the range end when alpha is 1.
-  x = std::clamp(x + std::clamp(step, -lag.max_step, lag.max_step), lo, hi);
+  x = std::clamp(next, lo, hi);
+}
+
+// Step leaves x's bits as they are: x is finite, within its range, at its target, and not
+// -0 (which a step turns into +0).
+bool StepIsIdle(float x, float target, float lo, float hi) {
+  if (!(x >= lo && x <= hi) || (x == 0.0f && std::signbit(x))) return false;
+  return Target(target, x, lo, hi) == x;
 }
 
 void UpdateEffectivePad(AffectState& s) {
@@ -93,6 +103,16 @@ AffectState MakeAffectState(const AffectTargets& targets) {
   for (int e = 0; e < kEmotionCount; ++e) s.emotion[e] = snap(targets.emotion[e], 0.0f, 1.0f);
   UpdateEffectivePad(s);
   return s;
+}
+
+bool AffectSettled(const AffectTargets& t, const AffectState& s) {
+  bool idle = StepIsIdle(s.fatigue, t.fatigue, 0.0f, 1.0f) && StepIsIdle(s.pain, t.pain, 0.0f, 1.0f) &&
+              StepIsIdle(s.pleasure, t.pleasure, -1.0f, 1.0f) &&
+              StepIsIdle(s.arousal, t.arousal, -1.0f, 1.0f) &&
+              StepIsIdle(s.dominance, t.dominance, -1.0f, 1.0f);
+  for (int e = 0; e < kEmotionCount && idle; ++e)
+    idle = StepIsIdle(s.emotion[e], t.emotion[e], 0.0f, 1.0f);
+  return idle;
 }
 
 bool AffectJob::Validate() const {

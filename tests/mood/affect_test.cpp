@@ -154,7 +154,11 @@ void ExpectNoPops(const AffectParams& params, float fps) {
         const float moved = std::fabs(Value(sim.states[0], i) - Value(before, i));
         // Slack: 2 ulps at 1, the rounding of x + step and of the difference taken here.
         ASSERT_LE(moved, v.max_speed * dt + 2.4e-7f) << "value " << i << " fps " << fps;
-        ASSERT_LE(moved, exp_step + 2.4e-7f) << "value " << i << " fps " << fps;
+        // ... except the last step onto the target, where the exponential step rounds
+        // away (affect.h): that one is only held to the speed limit above.
+        if (Value(sim.states[0], i) != Value(sim.targets[0], i)) {
+          ASSERT_LE(moved, exp_step + 2.4e-7f) << "value " << i << " fps " << fps;
+        }
       }
     }
   }
@@ -305,6 +309,55 @@ void ExpectRefused(Sim& sim, const AffectJob& job) {
   EXPECT_FALSE(job.Validate());
   EXPECT_FALSE(job.Run());
   EXPECT_EQ(std::memcmp(before.data(), sim.states.data(), before.size() * sizeof(before[0])), 0);
+}
+
+// A lag in float stalls short of its target (its step rounds away); there it goes the rest
+// of the way, so a character whose mood moved is seen as settled again and the runtime
+// skips it. Measured over every value: each arrives exactly, in a time its tau explains.
+TEST(AffectJob, EveryValueArrivesAndThenStaysBitForBit) {
+  for (int v = 0; v < kValueCount; ++v) {
+    Sim sim;
+    const ValueInfo info = Info(sim.params, v);
+    Value(sim.targets[0], v) = info.hi;
+    ASSERT_FALSE(AffectSettled(sim.targets[0], sim.states[0])) << v;
+    // Within 14 of its taus (a gap of 1 shrinks to 1e-6 in 13.8), plus a margin for the
+    // speed limit; before the rest-of-the-way step fatigue never arrived.
+    const float tau = std::max(info.rise_s, info.fall_s);
+    int frames = 0;
+    const auto limit = static_cast<int>(
+        (tau * 14.0f + 2.0f * (info.hi - info.lo) / info.max_speed) * 60.0f);
+    while (!AffectSettled(sim.targets[0], sim.states[0]) && frames < limit) {
+      ASSERT_TRUE(sim.Job(1.0f / 60.0f).Run());
+      ++frames;
+    }
+    ASSERT_TRUE(AffectSettled(sim.targets[0], sim.states[0])) << v << " after " << frames;
+    EXPECT_EQ(Value(sim.states[0], v), info.hi) << v;
+    // It took more than 5 rise taus: no jump to the target while the lag still moves
+    // (1 - exp(-5) leaves 0.7 % of the way).
+    EXPECT_GT(static_cast<float>(frames) / 60.0f, 5.0f * info.rise_s) << v;
+    // Settled means a step, at any dt, leaves the bits as they are.
+    AffectState before = sim.states[0];
+    for (float dt : {1.0f / 60.0f, 0.05f, 0.0f, 0.1f}) {
+      ASSERT_TRUE(sim.Job(dt).Run());
+      EXPECT_EQ(std::memcmp(&before, &sim.states[0], sizeof(before)), 0) << v << " dt " << dt;
+    }
+  }
+}
+
+TEST(AffectJob, SettledOnlyAtTheTargetsAndNeverOnMinusZero) {
+  AffectTargets t;
+  AffectState s = MakeAffectState(t);
+  EXPECT_TRUE(AffectSettled(t, s));
+  Joy(t) = 0.5f;
+  EXPECT_FALSE(AffectSettled(t, s));  // a target moved
+  Joy(t) = kNaN;
+  EXPECT_TRUE(AffectSettled(t, s));  // NaN keeps the current value
+  t = AffectTargets{};
+  s.pain = -0.0f;  // equal to 0, but a step would turn it into +0
+  EXPECT_FALSE(AffectSettled(t, s));
+  s.pain = 0.0f;
+  s.arousal = kInf;
+  EXPECT_FALSE(AffectSettled(t, s));
 }
 
 TEST(AffectJob, RefusesMissingParams) {

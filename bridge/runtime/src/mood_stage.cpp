@@ -90,7 +90,8 @@ MoodStage::MoodStage(const Hooks* h)
       overrides_(HookAllocator<std::shared_ptr<mood::ProfileOverrides>>(h)),
       game_(HookAllocator<GameDrives>(h)),
       output_(HookAllocator<mood::ProfileOutput>(h)),
-      output_changed_(HookAllocator<uint8_t>(h)) {}
+      output_changed_(HookAllocator<uint8_t>(h)),
+      settled_(HookAllocator<uint8_t>(h)) {}
 
 void MoodStage::Reserve(uint32_t n) {
   targets_.reserve(n);
@@ -102,6 +103,7 @@ void MoodStage::Reserve(uint32_t n) {
   game_.reserve(n);
   output_.reserve(n);
   output_changed_.reserve(n);
+  settled_.reserve(n);
 }
 
 void MoodStage::Push() {
@@ -120,6 +122,7 @@ void MoodStage::Push() {
       .Run();
   output_.push_back(out);
   output_changed_.push_back(1);
+  settled_.push_back(0);
 }
 
 void MoodStage::SwapRemove(uint32_t i) {
@@ -132,6 +135,7 @@ void MoodStage::SwapRemove(uint32_t i) {
   Remove(game_, i);
   Remove(output_, i);
   Remove(output_changed_, i);
+  Remove(settled_, i);
 }
 
 void MoodStage::SetProfileSlot(uint32_t i, uint32_t slot) {
@@ -168,15 +172,30 @@ void MoodStage::ClearOverrides(uint32_t i) {
 }
 
 void MoodStage::Run(uint32_t first, uint32_t count, float dt) {
-  mood::AffectJob{dt, &params_,
-                  std::span<const mood::AffectTargets>(targets_.data() + first, count),
-                  std::span<mood::AffectState>(state_.data() + first, count)}
-      .Run();
+  // Only the characters whose affect still moves are integrated, in runs of neighbours
+  // (a crowd at rest mostly skips the job; one whose mood changes runs it as before).
+  auto integrate = [&](uint32_t begin, uint32_t end) {
+    if (begin == end) return;
+    mood::AffectJob{dt, &params_,
+                    std::span<const mood::AffectTargets>(targets_.data() + begin, end - begin),
+                    std::span<mood::AffectState>(state_.data() + begin, end - begin)}
+        .Run();
+  };
+  uint32_t run = first;
+  for (uint32_t i = first; i < first + count; ++i) {
+    settled_[i] = mood::AffectSettled(targets_[i], state_[i]) ? 1 : 0;
+    if (settled_[i]) {
+      integrate(run, i);
+      run = i + 1;
+    }
+  }
+  integrate(run, first + count);
   for (uint32_t i = first; i < first + count; ++i) {
     const uint32_t slot = profile_[i];
     const uint32_t version = profiles_.version(slot);
     output_changed_[i] = 0;
-    if (profile_version_[i] == version && !Moved(state_[i], evaluated_[i])) continue;
+    if (profile_version_[i] == version && (settled_[i] || !Moved(state_[i], evaluated_[i])))
+      continue;
     output_changed_[i] = 1;
     const mood::ProfileOverrides* o = overrides_[i].get();
     mood::ProfileJob job{&profiles_.at(slot), std::span<const mood::AffectState>(&state_[i], 1),

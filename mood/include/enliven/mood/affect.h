@@ -80,6 +80,9 @@ struct AffectState {
 /// The dynamics. Each value follows x += (target - x) * (1 - exp(-dt / tau)), with the
 /// rise tau when target > x and the fall tau otherwise: exact for a held target, so the
 /// trajectory does not depend on the frame rate. A step is then limited to max_speed * dt.
+/// Where the step rounds away (in float a lag stalls short of its target: 1e-4 short for
+/// fatigue at 60 fps) the value goes the rest of the way, still within max_speed * dt, so
+/// it arrives and the character can be seen as settled (AffectSettled).
 /// The time constants are judgement (HUMAN_DATA has none); a value covers 63 % of the
 /// way in tau, 95 % in 3 tau and 99 % in 4.6 tau.
 struct AffectParams {
@@ -116,6 +119,11 @@ inline constexpr float kAffectMaxStep = 0.1f;
 /// A state already at `targets` (clamped; NaN fields read as 0), for a character that
 /// enters the scene angry rather than turning angry in front of the player.
 AffectState MakeAffectState(const AffectTargets& targets);
+
+/// True when AffectJob would leave `state` bit for bit as it is, whatever dt: every value
+/// is at its target (and finite, within its range). The runtime then skips the character
+/// (work only when something changes).
+bool AffectSettled(const AffectTargets& targets, const AffectState& state);
 
 /// Moves each state towards its targets by dt and updates its effective PAD. A state
 /// value that is not finite (a corrupt state) restarts from 0.

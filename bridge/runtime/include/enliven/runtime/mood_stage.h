@@ -114,6 +114,7 @@ class MoodStage {
   Vec<GameDrives> game_;
   Vec<mood::ProfileOutput> output_;
   Vec<uint8_t> output_changed_;
+  Vec<uint8_t> settled_;  ///< This frame the affect is at its targets (mood::AffectSettled).
 };
 
 }  // namespace enliven::runtime
