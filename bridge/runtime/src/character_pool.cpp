@@ -7,6 +7,7 @@
 #include "enliven/mood/drive_mapping.h"
 #include "enliven/mood/profile.h"
 #include "enliven/runtime/expression_channels.h"
+#include "slow_channels.h"
 
 namespace enliven::runtime {
 namespace {
@@ -57,6 +58,13 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
       grip_out_(HookAllocator<animation::GripOutput>(hooks)),
       noise_(HookAllocator<animation::IdleNoiseState>(hooks)),
       noise_out_(HookAllocator<animation::IdleNoiseOutput>(hooks)),
+      slow_period_(kSlowPeriod),
+      slow_left_(HookAllocator<float>(hooks)),
+      slow_span_(HookAllocator<float>(hooks)),
+      grip_dt_(HookAllocator<float>(hooks)),
+      noise_from_(HookAllocator<animation::IdleNoiseOutput>(hooks)),
+      noise_to_(HookAllocator<animation::IdleNoiseOutput>(hooks)),
+      fingers_stale_(HookAllocator<uint8_t>(hooks)),
       weights_(HookAllocator<float*>(hooks)),
       time_(HookAllocator<double>(hooks)),
       expression_set_(HookAllocator<uint32_t>(hooks)),
@@ -88,6 +96,12 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
   grip_out_.reserve(capacity_);
   noise_.reserve(capacity_);
   noise_out_.reserve(capacity_);
+  slow_left_.reserve(capacity_);
+  slow_span_.reserve(capacity_);
+  grip_dt_.reserve(capacity_);
+  noise_from_.reserve(capacity_);
+  noise_to_.reserve(capacity_);
+  fingers_stale_.reserve(capacity_);
   weights_.reserve(capacity_);
   time_.reserve(capacity_);
   expression_set_.reserve(capacity_);
@@ -153,6 +167,14 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   grip_out_.push_back(animation::GripOutput{});
   noise_.push_back(animation::MakeIdleNoiseState(seed, noise_params_));
   noise_out_.push_back(animation::IdleNoiseOutput{});
+  // Staggered: characters made together run their slow channels in four turns, in runs
+  // of 16 neighbours (a job call serves a run).
+  slow_left_.push_back(slow_period_ * static_cast<float>(1 + ((dense >> 4) & 3)) / 4.0f);
+  slow_span_.push_back(slow_left_.back());
+  grip_dt_.push_back(0.0f);
+  noise_from_.push_back(animation::IdleNoiseOutput{});
+  noise_to_.push_back(animation::IdleNoiseOutput{});
+  fingers_stale_.push_back(1);
   time_.push_back(0.0);
   expression_set_.push_back(0);
   pose_serial_.push_back(1);  // never 0 (pose_serial)
@@ -187,6 +209,12 @@ void CharacterPool::Destroy(uint32_t dense) {
   SwapRemove(grip_out_, dense);
   SwapRemove(noise_, dense);
   SwapRemove(noise_out_, dense);
+  SwapRemove(slow_left_, dense);
+  SwapRemove(slow_span_, dense);
+  SwapRemove(grip_dt_, dense);
+  SwapRemove(noise_from_, dense);
+  SwapRemove(noise_to_, dense);
+  SwapRemove(fingers_stale_, dense);
   SwapRemove(weights_, dense);
   SwapRemove(time_, dense);
   SwapRemove(expression_set_, dense);
@@ -207,6 +235,7 @@ void CharacterPool::SetLod(uint32_t i, Lod lod) {
   // An engine may send every character's tier every frame: the same tier changes nothing
   // (and leaves the pose serial where it is).
   if (static_cast<Lod>(lod_[i]) == lod) return;
+  fingers_stale_[i] = 1;  // a tier that writes them again does so at once
   if (lod == Lod::kNoFingers || lod == Lod::kFaceOnly) {
     PoseBuffers& pose = pose_[i];
     RestBodyPose(pose.rig->body, lod == Lod::kNoFingers, pose.offsets.data());
@@ -295,23 +324,54 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
   animation::BreathingJob{dt, &breathing_params_, Slice(breathing_drives_, first, count),
                           Slice(breathing_, first, count), Slice(breathing_out_, first, count)}
       .Run();
-  animation::GripJob{dt, &grip_params_, Slice(grip_drives_, first, count),
-                     Slice(grip_, first, count), Slice(grip_out_, first, count)}
-      .Run();
-  animation::IdleNoiseJob{dt, &noise_params_, Slice(noise_drives_, first, count),
-                          Slice(noise_, first, count), Slice(noise_out_, first, count)}
-      .Run();
+  // The slow channels (slow_channels.h): which characters run them this frame.
+  uint8_t noise_due[kUpdateGroup], grip_due[kUpdateGroup];
+  for (uint32_t i = first; i < first + count; ++i) {
+    const uint32_t k = i - first;
+    slow_left_[i] -= dt;
+    grip_dt_[i] += dt;
+    noise_due[k] = slow_left_[i] <= 0.5f * dt ? 1 : 0;
+    if (noise_due[k]) {
+      // At least this frame: a period of 0 (or under a frame) runs every frame.
+      slow_span_[i] = std::max(slow_left_[i] + slow_period_, dt);
+      slow_left_[i] = slow_span_[i];
+    }
+    grip_due[k] = noise_due[k] ? 1 : 0;
+    if (GripMoving(grip_drives_[i], grip_[i])) {
+      // A drive moved: from this frame on the grip runs every frame. The time since its
+      // last run is dropped, not integrated towards the new drive (that would start the
+      // clench up to a period early); it only held the old one, within kGripMovingGap.
+      grip_due[k] = 1;
+      grip_dt_[i] = dt;
+    }
+  }
+  ForEachDueRun(first, count, grip_due, grip_dt_.data(), [&](uint32_t b, uint32_t e) {
+    animation::GripJob{grip_dt_[b], &grip_params_, Slice(grip_drives_, b, e - b),
+                       Slice(grip_, b, e - b), Slice(grip_out_, b, e - b)}
+        .Run();
+    for (uint32_t i = b; i < e; ++i) grip_dt_[i] = 0.0f;
+  });
+  // The noise one span ahead of now, blended towards from where the last run left it.
+  ForEachDueRun(first, count, noise_due, slow_span_.data(), [&](uint32_t b, uint32_t e) {
+    for (uint32_t i = b; i < e; ++i) noise_from_[i] = noise_to_[i];
+    animation::IdleNoiseJob{slow_span_[b], &noise_params_, Slice(noise_drives_, b, e - b),
+                            Slice(noise_, b, e - b), Slice(noise_to_, b, e - b)}
+        .Run();
+  });
+  for (uint32_t i = first; i < first + count; ++i)
+    BlendNoise(noise_from_[i], noise_to_[i], 1.0f - slow_left_[i] / slow_span_[i], &noise_out_[i]);
   for (uint32_t i = first; i < first + count; ++i) {
     const auto lod = static_cast<Lod>(lod_[i]);
     if (lod >= Lod::kFaceOnly) continue;
     PoseBuffers& pose = pose_[i];
-    ComposeBodyPose(pose.rig->body, breathing_out_[i], grip_out_[i], noise_out_[i],
-                    lod == Lod::kFull, pose.offsets.data());
+    // The fingers only when the grip moved (or the tier brought them back).
+    const bool fingers = lod == Lod::kFull && (grip_due[i - first] || fingers_stale_[i]);
+    ComposeBodyPose(pose.rig->body, breathing_out_[i], grip_out_[i], noise_out_[i], fingers,
+                    pose.offsets.data());
+    if (fingers) fingers_stale_[i] = 0;
   }
 }
 
-// 3. Gaze: wander or look-at, eyes/head/neck offsets; a large shift requests a blink,
-//    which the blink stage starts in this same frame.
 void CharacterPool::RunGazeStage(uint32_t first, uint32_t count, float dt) {
   gaze_.Run(first, count, dt, std::span<PoseBuffers>(pose_.data(), pose_.size()),
             std::span<const animation::IdleNoiseOutput>(noise_out_.data(), noise_out_.size()),

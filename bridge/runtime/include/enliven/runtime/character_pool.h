@@ -9,6 +9,7 @@
 // handles are detected and destroying swaps the last character into the hole.
 
 #include <array>
+#include <cmath>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -113,6 +114,14 @@ class CharacterPool {
     return serial == 0xFFFFFFFFu ? 1u : serial + 1u;
   }
   Lod lod(uint32_t i) const { return static_cast<Lod>(lod_[i]); }
+  /// Seconds between two runs of the body's slow channels (grip, idle noise; see
+  /// slow_channels.h), staggered across characters; 0 runs them every frame. Default
+  /// 1/15 s, at most 0.1 s (the longest step those controllers take at once). It applies
+  /// from each character's next run.
+  void set_slow_period(float seconds) {
+    slow_period_ = std::isfinite(seconds) && seconds > 0.0f ? std::fmin(seconds, 0.1f) : 0.0f;
+  }
+  float slow_period() const { return slow_period_; }
   /// Sets the tier; what the new tier no longer writes goes back to rest at once.
   void SetLod(uint32_t i, Lod lod);
 
@@ -187,7 +196,15 @@ class CharacterPool {
   Vec<animation::GripState> grip_;
   Vec<animation::GripOutput> grip_out_;
   Vec<animation::IdleNoiseState> noise_;
-  Vec<animation::IdleNoiseOutput> noise_out_;
+  Vec<animation::IdleNoiseOutput> noise_out_;  ///< This frame's, blended between the two below.
+  // The slow channels' schedule (slow_channels.h).
+  float slow_period_;
+  Vec<float> slow_left_;   ///< Seconds until the next run of the slow channels.
+  Vec<float> slow_span_;   ///< Seconds from the last run to the next (the noise's blend).
+  Vec<float> grip_dt_;     ///< Seconds since the grip last ran.
+  Vec<animation::IdleNoiseOutput> noise_from_;  ///< The noise at the last run...
+  Vec<animation::IdleNoiseOutput> noise_to_;    ///< ... and one span after it.
+  Vec<uint8_t> fingers_stale_;  ///< Write the fingers at the next full frame.
   Vec<float*> weights_;  ///< pose_[i].weights.data(), for the write pass.
   Vec<double> time_;
   Vec<uint32_t> expression_set_;  ///< Slot + 1 in expression_sets_; 0: none.

@@ -1,0 +1,74 @@
+// SPDX-FileCopyrightText: 2026 Enliven contributors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The body's slow channels: grip and idle noise move at well under 1 Hz (grip 0.05-0.4 Hz,
+// noise 0.3 Hz and its octave at 0.6), so computing them 60 times a second is work that
+// does not show. They run every kSlowPeriod instead, staggered across characters, and:
+// - the idle noise is computed one period ahead and blended linearly towards it every
+//   frame, so the head and trunk move as smoothly as before (the error of the blend on a
+//   0.6 Hz signal sampled at 15 Hz is about 1 % of its amplitude);
+// - the grip holds between runs, and its fingers are only written when it ran; while a
+//   grip drive is on its way (a clench, a release, a hold) it runs every frame, so fast
+//   hand motion is never stepped.
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include "enliven/animation/grip.h"
+#include "enliven/animation/idle_noise.h"
+
+namespace enliven::runtime {
+
+/// Default time between two runs of a slow channel: 15 Hz.
+inline constexpr float kSlowPeriod = 1.0f / 15.0f;
+/// A grip whose smoothed drive is farther than this from its target moves visibly in a
+/// period (its response is 0.12 s): it runs every frame until it is this close.
+inline constexpr float kGripMovingGap = 0.02f;
+
+/// The grip's smoothed drives are on their way to the game's (or it never ran).
+inline bool GripMoving(const animation::GripDrives& d, const animation::GripState& s) {
+  if (!s.primed) return true;
+  auto far = [](float target, float now) {
+    // A non-finite drive is read as its default by the job; it does not hold it back here.
+    return std::isfinite(target) && std::fabs(std::fmin(std::fmax(target, 0.0f), 1.0f) - now) > kGripMovingGap;
+  };
+  for (int h = 0; h < animation::kGripHandCount; ++h)
+    if (far(d.tension[h], s.tension[h]) || far(d.hold[h], s.hold[h]) ||
+        far(d.hold_tension[h], s.hold_tension[h]))
+      return true;
+  return false;
+}
+
+/// Calls fn(begin, end) for each run of neighbours in [first, first + count) that are
+/// `due` (indexed from first) and share the run's first `key` (a job takes one dt).
+template <typename Key, typename Fn>
+void ForEachDueRun(uint32_t first, uint32_t count, const uint8_t* due, const Key* key, Fn fn) {
+  uint32_t i = first;
+  const uint32_t end = first + count;
+  while (i < end) {
+    if (!due[i - first]) {
+      ++i;
+      continue;
+    }
+    uint32_t j = i + 1;
+    while (j < end && due[j - first] && key[j] == key[i]) ++j;
+    fn(i, j);
+    i = j;
+  }
+}
+
+/// a + (b - a) * t, field by field.
+inline void BlendNoise(const animation::IdleNoiseOutput& a, const animation::IdleNoiseOutput& b,
+                       float t, animation::IdleNoiseOutput* out) {
+  constexpr int kFloats = sizeof(animation::IdleNoiseOutput) / sizeof(float);
+  static_assert(sizeof(animation::IdleNoiseOutput) == kFloats * sizeof(float));
+  float fa[kFloats], fb[kFloats], fo[kFloats];
+  std::memcpy(fa, &a, sizeof(fa));
+  std::memcpy(fb, &b, sizeof(fb));
+  for (int k = 0; k < kFloats; ++k) fo[k] = fa[k] + (fb[k] - fa[k]) * t;
+  std::memcpy(out, fo, sizeof(fo));
+}
+
+}  // namespace enliven::runtime
