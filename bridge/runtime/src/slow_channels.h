@@ -12,6 +12,7 @@
 //   grip drive is on its way (a clench, a release, a hold) it runs every frame, so fast
 //   hand motion is never stepped.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -32,7 +33,7 @@ inline bool GripMoving(const animation::GripDrives& d, const animation::GripStat
   if (!s.primed) return true;
   auto far = [](float target, float now) {
     // A non-finite drive is read as its default by the job; it does not hold it back here.
-    return std::isfinite(target) && std::fabs(std::fmin(std::fmax(target, 0.0f), 1.0f) - now) > kGripMovingGap;
+    return std::isfinite(target) && std::fabs(std::clamp(target, 0.0f, 1.0f) - now) > kGripMovingGap;
   };
   for (int h = 0; h < animation::kGripHandCount; ++h)
     if (far(d.tension[h], s.tension[h]) || far(d.hold[h], s.hold[h]) ||

@@ -114,7 +114,8 @@ class MoodStage {
   Vec<GameDrives> game_;
   Vec<mood::ProfileOutput> output_;
   Vec<uint8_t> output_changed_;
-  Vec<uint8_t> settled_;  ///< This frame the affect is at its targets (mood::AffectSettled).
+  Vec<uint8_t> settled_;  ///< The affect is at its targets (mood::AffectSettled) ...
+  Vec<mood::AffectTargets> settled_on_;  ///< ... these, bit for bit: unchanged, it still is.
 };
 
 }  // namespace enliven::runtime
