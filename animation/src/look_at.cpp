@@ -120,6 +120,14 @@ LookAtOrientation SolveLookAtOrientation(const LookAtOrientationInput& in) {
 }
 
 bool RigidRotation(const glm::mat4& m, glm::mat3& rotation) {
+  // Already a rotation to float rounding (an engine's world matrix without scale, the
+  // common case, once per tracking character per frame): it is its own polar factor, and
+  // Newton's iteration below would only polish its last bits at ~300 instructions.
+  const glm::mat3 linear(m);
+  if (IsRotation(linear)) {
+    rotation = linear;
+    return true;
+  }
   rotation = glm::mat3(1.0f);
   // Newton's iteration for the polar factor, Q <- (g Q + Q^-T / g) / 2 with Higham's
   // Frobenius-norm scaling g, in double: quadratic convergence, ~6 steps for a scale ratio

@@ -397,6 +397,26 @@ TEST(LookAtYawPitch, RigidRotationOfAShearedMatrixIsOrthonormal) {
   EXPECT_NEAR(glm::determinant(r), 1.0f, 1e-6f);
 }
 
+// The fast path: a matrix that is a rotation to float rounding is its own polar factor;
+// one with the slightest scale (1 + 1e-5 on an axis) still takes Newton's iteration, whose
+// answer is the rotation without that scale.
+TEST(LookAtYawPitch, RigidRotationOfARotationIsItselfAndAScaleIsRemoved) {
+  const glm::mat4 rotation = glm::mat4_cast(glm::angleAxis(1.1f, glm::normalize(glm::vec3(-2, 1, 4))));
+  glm::mat3 r;
+  ASSERT_TRUE(IsRotation(glm::mat3(rotation)));
+  ASSERT_TRUE(RigidRotation(rotation, r));
+  EXPECT_EQ(r, glm::mat3(rotation));
+  for (float scale : {1.00001f, 1.5f, 0.01f}) {
+    const glm::mat4 scaled = rotation * glm::scale(glm::mat4(1.0f), glm::vec3(scale, 1.0f, 1.0f));
+    EXPECT_FALSE(IsRotation(glm::mat3(scaled))) << scale;
+    ASSERT_TRUE(RigidRotation(scaled, r)) << scale;
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(r[c][k], rotation[c][k], 2e-6f) << scale;
+  }
+  // A mirror is not a rotation.
+  EXPECT_FALSE(IsRotation(glm::mat3(glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f)))));
+}
+
 // ---------------------------------------------------------------------------------------
 // 3. Tracker.
 

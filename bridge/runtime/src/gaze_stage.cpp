@@ -166,7 +166,16 @@ void GazeStage::SwapRemove(uint32_t i) {
 void GazeStage::Run(uint32_t first, uint32_t count, float dt, std::span<PoseBuffers> poses,
                     std::span<const animation::IdleNoiseOutput> noise,
                     std::span<uint8_t> blink_requests, std::span<const uint8_t> lods) {
+  for (uint32_t c = first; c < first + count; c += kChunk)
+    RunChunk(c, std::min(kChunk, first + count - c), dt, poses, noise, blink_requests, lods);
+}
+
+void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<PoseBuffers> poses,
+                         std::span<const animation::IdleNoiseOutput> noise,
+                         std::span<uint8_t> blink_requests, std::span<const uint8_t> lods) {
   const GazeSettings& s = settings_;
+  // P's world transform of each tracking character, from step 2 to step 4.
+  glm::mat4 parent_world[kChunk];
   const float step = std::min(dt, animation::kGazeMaxStep);
   // 0. Conversation: mutual-gaze and aversion bouts while talking to the target. The
   //    leftover of a bout carries into the next, so bouts do not depend on the frame rate.
@@ -211,6 +220,7 @@ void GazeStage::Run(uint32_t first, uint32_t count, float dt, std::span<PoseBuff
     if (in.has_target && !frame_[i].averting) {
       animation::LookAtYawPitchInput q;
       q.parent_world = ChainParentWorldOf(in, g, poses[i]);
+      parent_world[i - first] = q.parent_world;  // for the vergence below
       q.head_position = glm::vec3(q.parent_world * glm::vec4(g.eye_mid, 1.0f));
       q.target = in.target;
       const Axes a = AxesInP(g, in.facing);
@@ -293,8 +303,8 @@ void GazeStage::Run(uint32_t first, uint32_t count, float dt, std::span<PoseBuff
     const bool vergence_on = static_cast<Lod>(lods[i]) == Lod::kFull;
     glm::vec3 target_p(0.0f);
     float goal_distance = s.idle_fixation;
-    if (tracking && vergence_on) {
-      target_p = glm::vec3(glm::inverse(ChainParentWorldOf(in, g, pose)) * glm::vec4(in.target, 1.0f));
+    if (tracking && vergence_on) {  // (tracking: step 2 solved, and kept P's world)
+      target_p = InverseTransformPoint(parent_world[i - first], in.target);
       goal_distance = std::max(glm::length(target_p - g.eye_mid), s.near_point);
     }
     b.goal_distance[l] = goal_distance;

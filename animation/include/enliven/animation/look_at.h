@@ -25,8 +25,10 @@
 //   As a rotation about the side axis it is a rotation by -pitch (a positive rotation about
 //   +X tips +Z down), which is the sign of BreathingOutput::chest_pitch_rad as well.
 
+#include <cmath>
 #include <cstdint>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
@@ -143,7 +145,19 @@ glm::quat YawPitchRotation(float yaw, float pitch, const HeadAxes& axes);
 /// the orthogonal factor Q of the polar decomposition M = Q P (P symmetric positive
 /// definite), which is the rotation closest to M. For M = R S or S R with S a positive
 /// scale, Q = R exactly. Returns false (and identity) if M is singular or mirroring.
+/// A matrix that is already a rotation to float rounding is returned as it is.
 bool RigidRotation(const glm::mat4& m, glm::mat3& rotation);
+
+/// r's columns are unit and perpendicular to 1e-6 and right-handed: a rotation, to the
+/// rounding of float arithmetic on one (its inverse is its transpose).
+inline bool IsRotation(const glm::mat3& r) {
+  constexpr float kTolerance = 1e-6f;
+  auto near = [](float x, float v) { return std::fabs(x - v) <= kTolerance; };
+  return near(glm::dot(r[0], r[0]), 1.0f) && near(glm::dot(r[1], r[1]), 1.0f) &&
+         near(glm::dot(r[2], r[2]), 1.0f) && near(glm::dot(r[0], r[1]), 0.0f) &&
+         near(glm::dot(r[0], r[2]), 0.0f) && near(glm::dot(r[1], r[2]), 0.0f) &&
+         glm::dot(glm::cross(r[0], r[1]), r[2]) > 0.0f;
+}
 
 // ---------------------------------------------------------------------------------------
 // 3. Following a moving target without flips.

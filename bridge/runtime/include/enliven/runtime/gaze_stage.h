@@ -170,6 +170,11 @@ class GazeStage {
   glm::mat4 ChainParentWorld(uint32_t i, const PoseBuffers& pose) const;
 
  private:
+  /// Run over at most kChunk characters (its scratch lives on the stack).
+  static constexpr uint32_t kChunk = 64;
+  void RunChunk(uint32_t first, uint32_t count, float dt, std::span<PoseBuffers> poses,
+                std::span<const animation::IdleNoiseOutput> noise,
+                std::span<uint8_t> blink_requests, std::span<const uint8_t> lods);
   void TriggerShiftBlink(uint32_t i, uint8_t& blink_request);
 
   GazeSettings settings_;

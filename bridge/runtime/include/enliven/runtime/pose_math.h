@@ -81,6 +81,14 @@ inline glm::quat RigidRotation(const glm::mat4& m) {
       glm::mat3(glm::normalize(r[0]), glm::normalize(r[1]), glm::normalize(r[2]))));
 }
 
+/// inverse(m) * p for an affine m: by the transpose when m's linear part is a rotation (a
+/// world matrix without scale), else by glm's general inverse.
+inline glm::vec3 InverseTransformPoint(const glm::mat4& m, const glm::vec3& p) {
+  const glm::mat3 r(m);
+  if (animation::IsRotation(r)) return glm::transpose(r) * (p - glm::vec3(m[3]));
+  return glm::vec3(glm::inverse(m) * glm::vec4(p, 1.0f));
+}
+
 /// q's rotation expressed in a frame whose rest rotation is `frame`: conj(frame) q frame.
 inline glm::quat InFrame(const glm::quat& frame, const glm::quat& q) {
   return glm::conjugate(frame) * q * frame;
