@@ -77,11 +77,14 @@ glm::vec3 UpInParent(const glm::mat4& parent_model, const glm::vec3& up) {
 }
 
 // A small rotation about the character's axes (x about its left, y up, z forward), in a
-// bone's local axes.
-glm::quat SmallRotationIn(const glm::mat3& axes, float x, float y, float z) {
+// bone's local axes; `identity`: the bone's axes are the character's (no product).
+inline glm::quat SmallRotationIn(const glm::mat3& axes, bool identity, float x, float y, float z) {
+  if (identity) return SmallRotation(x, y, z);
   const glm::vec3 v = axes * glm::vec3(x, y, z);
   return SmallRotation(v.x, v.y, v.z);
 }
+
+bool IsIdentity(const glm::mat3& m) { return m == glm::mat3(1.0f); }
 
 }  // namespace
 
@@ -125,10 +128,12 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
     return m ? glm::mat3_cast(glm::inverse(RigidRotation(*m))) * character_axes : character_axes;
   };
   body.chest_axes = axes_of(BoneRole::kChest);
+  body.chest_axes_identity = IsIdentity(body.chest_axes) ? 1 : 0;
   const BoneRole shoulders[2] = {BoneRole::kLeftShoulder, BoneRole::kRightShoulder};
   const auto bones = rig.bones();
   for (int h = 0; h < 2; ++h) {
     body.shoulder_axes[h] = axes_of(shoulders[h]);
+    body.shoulder_axes_identity[h] = IsIdentity(body.shoulder_axes[h]) ? 1 : 0;
     const int32_t b = binding.bone[static_cast<int>(shoulders[h])];
     if (b >= 0 && bones[b].parent >= 0)
       body.shoulder_lift[h] = UpInParent(model[bones[b].parent], facing.up);
@@ -156,16 +161,19 @@ void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& 
       glm::vec3(breathing.breastbone_scale[0], breathing.breastbone_scale[1],
                 breathing.breastbone_scale[2]);
   slot(BoneRole::kChest).rotation =
-      SmallRotationIn(body.chest_axes, noise.chest_rad[0] + breathing.chest_pitch_rad,
-                      noise.chest_rad[1], noise.chest_rad[2]);
+      SmallRotationIn(body.chest_axes, body.chest_axes_identity != 0,
+                      noise.chest_rad[0] + breathing.chest_pitch_rad, noise.chest_rad[1],
+                      noise.chest_rad[2]);
   animation::Transform& ls = slot(BoneRole::kLeftShoulder);
   ls.translation = breathing.shoulder_lift_m * body.shoulder_lift[0];
-  ls.rotation = SmallRotationIn(body.shoulder_axes[0], noise.left_shoulder_rad[0],
-                                noise.left_shoulder_rad[1], noise.left_shoulder_rad[2]);
+  ls.rotation = SmallRotationIn(body.shoulder_axes[0], body.shoulder_axes_identity[0] != 0,
+                                noise.left_shoulder_rad[0], noise.left_shoulder_rad[1],
+                                noise.left_shoulder_rad[2]);
   animation::Transform& rs = slot(BoneRole::kRightShoulder);
   rs.translation = breathing.shoulder_lift_m * body.shoulder_lift[1];
-  rs.rotation = SmallRotationIn(body.shoulder_axes[1], noise.right_shoulder_rad[0],
-                                noise.right_shoulder_rad[1], noise.right_shoulder_rad[2]);
+  rs.rotation = SmallRotationIn(body.shoulder_axes[1], body.shoulder_axes_identity[1] != 0,
+                                noise.right_shoulder_rad[0], noise.right_shoulder_rad[1],
+                                noise.right_shoulder_rad[2]);
   // The neck and head (with their noise) are the gaze stage's: it turns them and scales
   // their noise down while the character tracks a target.
   if (!fingers) return;

@@ -37,6 +37,9 @@ struct BodyBinding {
   /// rigs whose bones carry no rest rotation (the built-in one).
   glm::mat3 chest_axes{1.0f};
   std::array<glm::mat3, 2> shoulder_axes{glm::mat3(1.0f), glm::mat3(1.0f)};
+  /// Those axes are exactly the identity: the per-frame pass skips the product.
+  uint8_t chest_axes_identity = 1;
+  std::array<uint8_t, 2> shoulder_axes_identity{1, 1};
   /// One metre of shoulder lift along the character's up, in each shoulder's parent
   /// space: the rig's own units (a 0.01 armature makes it 100 units).
   std::array<glm::vec3, 2> shoulder_lift{glm::vec3(0, 1, 0), glm::vec3(0, 1, 0)};
