@@ -52,6 +52,19 @@ bool SameState(const GazeState& a, const GazeState& b) {
   return std::memcmp(&a.eye_yaw, &b.eye_yaw, 11 * sizeof(float)) == 0 && a.engaged == b.engaged;
 }
 
+// What a settled state's rest depends on besides itself: the params and the sub-step
+// (FNV-1a over their bytes, once per Run; GazeParams is floats only, no padding).
+uint32_t SettledKey(const GazeParams& p, float h) {
+  static_assert(sizeof(GazeParams) % sizeof(float) == 0 &&
+                sizeof(GazeParams) == sizeof(float) * (15 + 4));
+  unsigned char bytes[sizeof(GazeParams) + sizeof(float)];
+  std::memcpy(bytes, &p, sizeof(GazeParams));
+  std::memcpy(bytes + sizeof(GazeParams), &h, sizeof(float));
+  uint32_t hash = 2166136261u;
+  for (unsigned char b : bytes) hash = (hash ^ b) * 16777619u;
+  return hash;
+}
+
 }  // namespace
 
 bool GazeParams::Validate() const {
@@ -92,22 +105,37 @@ bool GazeJob::Run() const {
   // Equal sub-steps no longer than kGazeSubstep: at most 24 per frame.
   const int n_sub = std::max(1, static_cast<int>(std::ceil(step / kGazeSubstep)));
   const float h = step / static_cast<float>(n_sub);
+  const uint32_t params_hash = SettledKey(p, h);
   for (size_t i = 0; i < states.size(); ++i) {
     GazeState& s = states[i];
     const GazeDrives& d = drives[i];
+    const float old_dy = s.desired_yaw, old_dp = s.desired_pitch;
     if (Finite(d.desired_yaw) && Finite(d.desired_pitch)) {
       s.desired_yaw = d.desired_yaw;
       s.desired_pitch = d.desired_pitch;
     }
     const float dy = s.desired_yaw;
     const float dp = s.desired_pitch;
+    // The last frame ended on a sub-step that changed nothing, and nothing it depends on
+    // changed since (the desired gaze, the target flag, h and the params): every sub-step
+    // of this frame would change nothing too (a gaze at rest between saccades).
+    const bool fixed = s.settled && s.settled_key == params_hash &&
+                       s.settled_has_target == d.has_target &&
+                       std::memcmp(&old_dy, &dy, sizeof(float)) == 0 &&
+                       std::memcmp(&old_dp, &dp, sizeof(float)) == 0;
+    s.settled = 0;
     GazeState before_step = s;
     bool moved = false;
-    for (int k = 0; k < n_sub && step > 0.0f; ++k) {
+    for (int k = 0; k < n_sub && step > 0.0f && !fixed; ++k) {
       // A sub-step is a function of the state alone (the drives and h are fixed within the
       // frame): once one leaves the state bit for bit as it was, so would the rest, and
       // a settled gaze skips them with the same result.
-      if (k > 0 && SameState(s, before_step)) break;
+      if (k > 0 && SameState(s, before_step)) {
+        s.settled = 1;
+        s.settled_key = params_hash;
+        s.settled_has_target = d.has_target;
+        break;
+      }
       before_step = s;
       // Engage the head when the eyes alone would sit too far off-centre.
       if (!s.engaged) {
@@ -188,6 +216,7 @@ bool GazeJob::Run() const {
             std::clamp(s.eye_pitch + ep * f, -p.eye_pitch_down_limit, p.eye_pitch_up_limit);
       }
     }
+    if (fixed) s.settled = 1;
     GazeOutput& o = outputs[i];
     o.eye_yaw = s.eye_yaw;
     o.eye_pitch = s.eye_pitch;

@@ -258,6 +258,40 @@ TEST(Gaze, HeadSettlesForAnyHeldGazeWithOrWithoutTarget) {
   EXPECT_EQ(unsettled, 0);
 }
 
+// A gaze at rest skips its sub-steps (GazeState::settled): the same bits as running them,
+// and whatever it depends on wakes it: a new desired gaze, the target flag, the params, dt.
+TEST(Gaze, ASettledGazeSkipsItsWorkAndWakesForWhatItDependsOn) {
+  for (int change = 0; change < 4; ++change) {
+    Sim skip, full;
+    for (int f = 0; f < 240; ++f) {
+      skip.Step(1.0f / 60.0f, 40.0f * kDeg, 5.0f * kDeg);
+      full.Step(1.0f / 60.0f, 40.0f * kDeg, 5.0f * kDeg);
+      full.states[0].settled = 0;  // the reference never skips
+    }
+    ASSERT_EQ(skip.states[0].settled, 1) << "the head came to rest";
+    float yaw = 40.0f * kDeg, dt = 1.0f / 60.0f;
+    bool target = true;
+    if (change == 0) yaw = 20.0f * kDeg;
+    if (change == 1) target = false;
+    if (change == 2) skip.params.eye_yaw_limit = full.params.eye_yaw_limit = 5.0f * kDeg;
+    if (change == 3) dt = 1.0f / 30.0f;
+    for (int f = 0; f < 120; ++f) {
+      const GazeOutput a = skip.Step(dt, yaw, 5.0f * kDeg, target);
+      const GazeOutput b = full.Step(dt, yaw, 5.0f * kDeg, target);
+      full.states[0].settled = 0;
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof(a)), 0) << "change " << change << " frame " << f;
+    }
+    EXPECT_NE(ChainYaw(skip.out[0]), 0.0f);
+  }
+  // The new eye range applies at once to a gaze that was at rest.
+  Sim sim;
+  for (int f = 0; f < 240; ++f) sim.Step(1.0f / 60.0f, 40.0f * kDeg, 0.0f);
+  ASSERT_GT(sim.out[0].eye_yaw, 6.0f * kDeg);
+  sim.params.eye_yaw_limit = 5.0f * kDeg;
+  sim.Step(1.0f / 60.0f, 40.0f * kDeg, 0.0f);
+  EXPECT_LE(sim.out[0].eye_yaw, 5.0f * kDeg);
+}
+
 TEST(Gaze, HeadLatencyFollowsHumanData) {
   GazeParams p;
   EXPECT_NEAR(GazeHeadLatency(p, 10.0f * kDeg), 0.139f, 1e-6f);

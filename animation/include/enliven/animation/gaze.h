@@ -108,6 +108,12 @@ struct GazeState {
   float desired_yaw = 0.0f;     ///< Last finite desired gaze.
   float desired_pitch = 0.0f;
   uint8_t engaged = 0;  ///< The head is (about to be) moving to goal_*.
+  /// The last Run ended on a sub-step that changed nothing, with these: the next Run
+  /// skips its sub-steps while the desired gaze, the target flag and the key (the params
+  /// and the sub-step length) stay as they were.
+  uint8_t settled = 0;
+  uint8_t settled_has_target = 0;
+  uint32_t settled_key = 0;
 };
 
 /// One character's joints for this frame.
