@@ -2,14 +2,23 @@
 // SPDX-License-Identifier: MIT
 #include "gaze_pose_pass.h"
 
+#include <cstdlib>
+#include <cstring>
+
 namespace enliven::runtime {
 
 #if defined(ENLIVEN_GAZE_AVX2)
 void RunGazePosePassAvx2(GazePoseBlock& b, const GazePoseConstants& c);  // gaze_pose_pass_avx2.cpp
 
 namespace {
-// Asked once: a CPU does not change under a running program.
-const bool kHasAvx2 = __builtin_cpu_supports("avx2") != 0;
+// Asked once: a CPU does not change under a running program. ENLIVEN_SIMD=sse2 in the
+// environment keeps the 4-lane path on an AVX2 machine (to measure it, or to compare).
+bool UseAvx2() {
+  const char* forced = std::getenv("ENLIVEN_SIMD");
+  if (forced != nullptr && std::strcmp(forced, "sse2") == 0) return false;
+  return __builtin_cpu_supports("avx2") != 0;
+}
+const bool kHasAvx2 = UseAvx2();
 }  // namespace
 #endif
 

@@ -55,7 +55,8 @@ struct GazePoseConstants {
 };
 
 /// Runs the pass on all 8 lanes of `b` with the widest lanes this CPU has (the AVX2 build
-/// when there is one and the CPU supports it, else SSE2, else one lane at a time).
+/// when there is one and the CPU supports it, else SSE2, else one lane at a time; the
+/// environment variable ENLIVEN_SIMD=sse2 keeps SSE2). Every width gives the same bits.
 void RunGazePosePass(GazePoseBlock& b, const GazePoseConstants& c);
 
 /// The same on lanes of one width: 1 (plain floats), 4 (SSE2) or 8 (AVX2), for the tests
