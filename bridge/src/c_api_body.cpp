@@ -134,6 +134,7 @@ enl_result enl_character_set_input_bones(enl_context* context, enl_character cha
         return Fail(ENL_ERROR_INVALID_ARGUMENT, "%s: poses[%u].rotation is zero", fn, k);
       slots[k] = slot;
     }
+    pose.EnsureInputs();  // the first poses fed: Guarded turns bad_alloc into OUT_OF_MEMORY
     for (uint32_t k = 0; k < count; ++k) {
       const enl_bone_pose& p = poses[k];
       enliven::animation::Transform t;

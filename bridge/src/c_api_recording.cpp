@@ -70,7 +70,7 @@ enl_result enl_recorder_capture(enl_recorder* recorder) {
       for (size_t b = 0; b < rec.bones.size(); ++b) {
         // Bones the engine posed itself are recorded as it posed them, so that a bake
         // shows them (the demo's bending arm).
-        const auto& offset = pose.has_input[b] ? pose.inputs[b] : pose.offsets[b];
+        const auto& offset = pose.Source(static_cast<uint32_t>(b));
         rec.transforms.push_back(enliven::animation::ApplyOffset(bones[rec.bones[b]].rest, offset));
       }
     } catch (const std::bad_alloc&) {

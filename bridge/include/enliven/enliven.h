@@ -684,10 +684,12 @@ ENL_API enl_result enl_character_set_idle_noise(enl_context* context, enl_charac
 /** Feeds the engine's own pose of some bones this frame (e.g. a forearm posed by IK), for
  * channel expressions to read. `bone_index` is the rig's bone index and must be one of the
  * character's driven bones (enl_character_get_bone_name). The values stay until replaced
- * or cleared. At most 64 poses per call; all are checked before any is stored.
+ * or cleared. At most 64 poses per call; all are checked before any is stored. The first
+ * call for a character allocates room for its bone poses (through the context's allocator);
+ * characters never fed any carry none.
  * @param space LOCAL: full local transforms; OFFSET: offsets from rest.
  * @return ENL_OK, ENL_ERROR_INVALID_ARGUMENT (bone not driven, non-finite values, zero
- *   rotation, more than 64 poses), ENL_ERROR_INVALID_HANDLE. */
+ *   rotation, more than 64 poses), ENL_ERROR_INVALID_HANDLE, ENL_ERROR_OUT_OF_MEMORY. */
 ENL_API enl_result enl_character_set_input_bones(enl_context* context, enl_character character,
                                                  int32_t space,
                                                  const enl_bone_pose* poses, uint32_t count);

@@ -132,8 +132,6 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   pose.rig = setup.rig;
   pose.weights.assign(rig.rig.morph_names().size() + animation::kMorphChannelCount + 1, 0.0f);
   pose.offsets.assign(rig.driven_bones.size() + 1, animation::Transform{});
-  pose.inputs.assign(rig.driven_bones.size() + 1, animation::Transform{});
-  pose.has_input.assign(rig.driven_bones.size() + 1, 0);
 
   uint32_t slot;
   if (!free_slots_.empty()) {
@@ -543,7 +541,7 @@ double ReadChannel(const PoseBuffers& pose, const animation::BreathingOutput& br
     // written to any unbound role.
     static const animation::Transform kRest{};
     if (slot == static_cast<int16_t>(pose.bone_count())) return ReadBoneComponent(kRest, component);
-    const animation::Transform& t = pose.has_input[slot] ? pose.inputs[slot] : pose.offsets[slot];
+    const animation::Transform& t = pose.Source(static_cast<uint32_t>(slot));
     return ReadBoneComponent(t, component);
   }
   if (id < kStateChannelBase)  // a channel the rig lacks reads its own slot

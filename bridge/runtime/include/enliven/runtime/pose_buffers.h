@@ -29,7 +29,8 @@ struct PoseBuffers {
   Vec<float> weights;
   Vec<animation::Transform> offsets;  ///< Per driven bone + 1 scratch slot.
   /// Bone poses the engine fed in (as offsets from rest), per driven bone; expressions
-  /// read them instead of Enliven's own where `has_input` is set.
+  /// read them instead of Enliven's own where `has_input` is set. Both stay empty (no
+  /// memory) until the engine first feeds one (EnsureInputs): most characters never do.
   Vec<animation::Transform> inputs;
   Vec<uint8_t> has_input;
 
@@ -42,6 +43,18 @@ struct PoseBuffers {
     return static_cast<uint32_t>(weights.size()) - 1u - animation::kMorphChannelCount;
   }
   uint32_t bone_count() const { return static_cast<uint32_t>(offsets.size() - 1); }
+  /// The engine fed bone `slot`'s pose.
+  bool HasInput(uint32_t slot) const { return !has_input.empty() && has_input[slot] != 0; }
+  /// The pose the expressions read for bone `slot`: the engine's where it fed one.
+  const animation::Transform& Source(uint32_t slot) const {
+    return HasInput(slot) ? inputs[slot] : offsets[slot];
+  }
+  /// Makes room for the engine's poses (once; may throw bad_alloc).
+  void EnsureInputs() {
+    if (!inputs.empty()) return;
+    inputs.assign(offsets.size(), animation::Transform{});
+    has_input.assign(offsets.size(), 0);
+  }
 };
 
 /// How much of a character's pose an update writes (set by the engine per character, e.g.
