@@ -261,6 +261,7 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
   pc.eye_pitch_up_limit = s.gaze.eye_pitch_up_limit;
   pc.cos_on_target = std::cos(s.on_target_tolerance);
   GazePoseBlock block{};
+  const GazeBinding* lane_rig[kGazeBlock] = {};  // whose rig columns each lane holds
   uint32_t lane_of[kGazeBlock];
   int lanes = 0;
   // One character's inputs and state into lane l.
@@ -284,17 +285,36 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
       b.head_noise[c][l] = n.head_rad[c];
       b.facing_forward[c][l] = in.facing.forward[c];
       b.facing_up[c][l] = in.facing.up[c];
-      b.neck_pivot[c][l] = g.neck_pivot[c];
-      b.head_pivot[c][l] = g.head_pivot[c];
-      b.eye[0][c][l] = g.eye[0][c];
-      b.eye[1][c][l] = g.eye[1][c];
-      b.eye_mid[c][l] = g.eye_mid[c];
     }
-    b.parent_rotation[0][l] = g.parent_rotation.w;
-    b.parent_rotation[1][l] = g.parent_rotation.x;
-    b.parent_rotation[2][l] = g.parent_rotation.y;
-    b.parent_rotation[3][l] = g.parent_rotation.z;
-    b.half_ipd[l] = 0.5f * g.ipd;
+    // The rig's columns, unless this lane already holds them (a crowd on one rig fills
+    // them in the first block only).
+    if (!g.frames_identity) pc.any_frames = 1;
+    if (lane_rig[l] != &g) {
+      lane_rig[l] = &g;
+      for (int c = 0; c < 3; ++c) {
+        b.neck_pivot[c][l] = g.neck_pivot[c];
+        b.head_pivot[c][l] = g.head_pivot[c];
+        b.eye[0][c][l] = g.eye[0][c];
+        b.eye[1][c][l] = g.eye[1][c];
+        b.eye_mid[c][l] = g.eye_mid[c];
+      }
+      b.parent_rotation[0][l] = g.parent_rotation.w;
+      b.parent_rotation[1][l] = g.parent_rotation.x;
+      b.parent_rotation[2][l] = g.parent_rotation.y;
+      b.parent_rotation[3][l] = g.parent_rotation.z;
+      b.half_ipd[l] = 0.5f * g.ipd;
+      // Noise is in each bone's own frame; the chain's rotations are in P.
+      b.plain[l] = g.frames_identity != 0 ? 1 : 0;
+      for (int j = 0; j < kGazeJointCount && !g.frames_identity; ++j) {
+        b.frame[j][0][l] = g.frame[j].w;
+        b.frame[j][1][l] = g.frame[j].x;
+        b.frame[j][2][l] = g.frame[j].y;
+        b.frame[j][3][l] = g.frame[j].z;
+      }
+      // Without a neck bone the head takes the neck's turn too (about its own pivot).
+      b.neck_bound[l] = g.bound[kGazeNeck] ? 1 : 0;
+      b.head_bound[l] = g.bound[kGazeHead] ? 1 : 0;
+    }
     // Vergence: the angle between the eyes moves towards the fixation distance's at the
     // vergence speed; the fixation point lies along the job's gaze at that distance.
     // Without vergence (a distant character) the eyes converge at the idle distance and
@@ -310,20 +330,6 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
     b.goal_distance[l] = goal_distance;
     for (int c = 0; c < 3; ++c) b.target_p[c][l] = target_p[c];
     b.can_be_on_target[l] = tracking && vergence_on ? 1 : 0;
-    // Noise is in each bone's own frame; the chain's rotations are in P.
-    b.plain[l] = g.frames_identity != 0 ? 1 : 0;
-    if (!g.frames_identity) {
-      pc.any_frames = 1;
-      for (int j = 0; j < kGazeJointCount; ++j) {
-        b.frame[j][0][l] = g.frame[j].w;
-        b.frame[j][1][l] = g.frame[j].x;
-        b.frame[j][2][l] = g.frame[j].y;
-        b.frame[j][3][l] = g.frame[j].z;
-      }
-    }
-    // Without a neck bone the head takes the neck's turn too (about its own pivot).
-    b.neck_bound[l] = g.bound[kGazeNeck] ? 1 : 0;
-    b.head_bound[l] = g.bound[kGazeHead] ? 1 : 0;
     const int eye_mode = in.eye_output == EyeOutput::kAuto ? (g.has_eye_bones ? 1 : 2)
                                                            : static_cast<int>(in.eye_output);
     f.eye_bones = (eye_mode & 1) ? 1 : 0;
