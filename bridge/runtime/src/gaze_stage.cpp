@@ -414,16 +414,22 @@ glm::mat4 GazeStage::ChainParentWorld(uint32_t i, const PoseBuffers& pose) const
 void GazeStage::WriteMorphs(uint32_t i, const GazeBinding& g, const mood::ProfileOutput& face,
                             float* w) const {
   const GazeFrame& f = frame_[i];
-  const float on = f.eye_morphs ? 1.0f : 0.0f;
   const GazeSettings& s = settings_;
   auto ramp = [](float x) { return std::clamp(x, 0.0f, 1.0f); };
   for (int e = 0; e < 2; ++e) {
     // The left eye (e = 0) looks out towards +yaw, the right eye towards -yaw.
     const float out_yaw = e == 0 ? f.eye_yaw[e] : -f.eye_yaw[e];
-    w[g.morph[kLookUpLeft + e]] = on * ramp(f.eye_pitch[e] / s.morph_up_range);
-    w[g.morph[kLookDownLeft + e]] = on * ramp(-f.eye_pitch[e] / s.morph_down_range);
-    w[g.morph[kLookOutLeft + e]] = on * ramp(out_yaw / s.morph_yaw_range);
-    w[g.morph[kLookInLeft + e]] = on * ramp(-out_yaw / s.morph_yaw_range);
+    if (f.eye_morphs) {
+      w[g.morph[kLookUpLeft + e]] = ramp(f.eye_pitch[e] / s.morph_up_range);
+      w[g.morph[kLookDownLeft + e]] = ramp(-f.eye_pitch[e] / s.morph_down_range);
+      w[g.morph[kLookOutLeft + e]] = ramp(out_yaw / s.morph_yaw_range);
+      w[g.morph[kLookInLeft + e]] = ramp(-out_yaw / s.morph_yaw_range);
+    } else {  // the eyes are bones: no division for four zeros
+      w[g.morph[kLookUpLeft + e]] = 0.0f;
+      w[g.morph[kLookDownLeft + e]] = 0.0f;
+      w[g.morph[kLookOutLeft + e]] = 0.0f;
+      w[g.morph[kLookInLeft + e]] = 0.0f;
+    }
     const auto wide = static_cast<int>(e == 0 ? animation::MorphChannel::kEyeWideLeft
                                               : animation::MorphChannel::kEyeWideRight);
     w[g.morph[kEyeWideLeft + e]] = std::min(face.face[wide] + f.lid_up[e], 1.0f);
