@@ -165,5 +165,31 @@ TEST(SlowChannels, AClenchIsNotSteppedByTheLowRate) {
   EXPECT_GE(moved_frames, 25) << "the clench moves the finger every frame, not in steps";
 }
 
+// Frames of dt 0 (a paused game) at either period leave every value finite and the pose as
+// it was (at period 0 the noise's blend spans 0 s: it must not divide by it).
+TEST(SlowChannels, APausedFrameChangesNothingAtEitherPeriod) {
+  for (float period : {runtime::kSlowPeriod, 0.0f}) {
+    runtime::Hooks hooks;
+    auto rig = BuiltInRig(&hooks);
+    CharacterPool pool(&hooks, 2);
+    pool.set_slow_period(period);
+    pool.Create({rig, 3});
+    pool.Update(0, 1, 0.0f);  // the very first frame paused
+    for (const animation::Transform& t : pool.pose(0).offsets)
+      for (int c = 0; c < 4; ++c) ASSERT_TRUE(std::isfinite(t.rotation[c])) << "period " << period;
+    for (int f = 0; f < 30; ++f) pool.Update(0, 1, kDt);
+    const std::vector<animation::Transform> before(pool.pose(0).offsets.begin(),
+                                                   pool.pose(0).offsets.end());
+    for (int f = 0; f < 3; ++f) pool.Update(0, 1, 0.0f);
+    const auto& after = pool.pose(0).offsets;
+    for (size_t k = 0; k < before.size(); ++k) {
+      for (int c = 0; c < 4; ++c) {
+        ASSERT_TRUE(std::isfinite(after[k].rotation[c])) << "period " << period << " bone " << k;
+        EXPECT_EQ(after[k].rotation[c], before[k].rotation[c]) << "period " << period << " bone " << k;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace enliven::test

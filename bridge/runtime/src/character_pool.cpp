@@ -3,6 +3,7 @@
 #include "enliven/runtime/character_pool.h"
 
 #include <algorithm>
+#include <cassert>
 
 #include "enliven/mood/drive_mapping.h"
 #include "enliven/mood/profile.h"
@@ -322,7 +323,9 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
   animation::BreathingJob{dt, &breathing_params_, Slice(breathing_drives_, first, count),
                           Slice(breathing_, first, count), Slice(breathing_out_, first, count)}
       .Run();
-  // The slow channels (slow_channels.h): which characters run them this frame.
+  // The slow channels (slow_channels.h): which characters run them this frame (the
+  // callers pass groups of at most kUpdateGroup).
+  assert(count <= kUpdateGroup);
   uint8_t noise_due[kUpdateGroup], grip_due[kUpdateGroup];
   for (uint32_t i = first; i < first + count; ++i) {
     const uint32_t k = i - first;
@@ -356,8 +359,11 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
                             Slice(noise_, b, e - b), Slice(noise_to_, b, e - b)}
         .Run();
   });
-  for (uint32_t i = first; i < first + count; ++i)
-    BlendNoise(noise_from_[i], noise_to_[i], 1.0f - slow_left_[i] / slow_span_[i], &noise_out_[i]);
+  for (uint32_t i = first; i < first + count; ++i) {
+    // (A span of 0 is a frame of dt 0 at period 0: the noise is where the run left it.)
+    const float t = slow_span_[i] > 0.0f ? 1.0f - slow_left_[i] / slow_span_[i] : 1.0f;
+    BlendNoise(noise_from_[i], noise_to_[i], t, &noise_out_[i]);
+  }
   for (uint32_t i = first; i < first + count; ++i) {
     const auto lod = static_cast<Lod>(lod_[i]);
     if (lod >= Lod::kFaceOnly) continue;
@@ -370,6 +376,8 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
   }
 }
 
+// 3. Gaze: wander or look-at, eyes/head/neck offsets; a large shift requests a blink,
+//    which the blink stage starts in this same frame.
 void CharacterPool::RunGazeStage(uint32_t first, uint32_t count, float dt) {
   gaze_.Run(first, count, dt, std::span<PoseBuffers>(pose_.data(), pose_.size()),
             std::span<const animation::IdleNoiseOutput>(noise_out_.data(), noise_out_.size()),

@@ -9,8 +9,8 @@
 // handles are detected and destroying swaps the last character into the hole.
 
 #include <array>
-#include <cmath>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
