@@ -9,9 +9,9 @@
 #include <glm/matrix.hpp>
 
 #include "enliven/runtime/pose_buffers.h"
-#include "gaze_pose_pass.h"
 #include "enliven/runtime/rig_entry.h"
 #include "enliven/runtime/pose_math.h"
+#include "gaze_pose_pass.h"
 
 namespace enliven::runtime {
 namespace {
