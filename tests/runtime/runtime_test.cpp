@@ -11,6 +11,7 @@
 
 #include "enliven/animation/default_character.h"
 #include "enliven/runtime/runtime.h"
+#include "runtime/built_in_rig.h"
 
 namespace enliven::test {
 namespace {
@@ -20,14 +21,6 @@ using animation::MorphChannel;
 using runtime::CharacterPool;
 using runtime::PoseBuffers;
 using runtime::RigEntry;
-
-std::shared_ptr<const RigEntry> BuiltInRig(const runtime::Hooks* hooks) {
-  runtime::RigEntryError error;
-  auto rig = runtime::BuildRigEntry(animation::MakeDefaultCharacterDesc(), nullptr, hooks, &error,
-                                    nullptr);
-  EXPECT_TRUE(rig) << error.message;
-  return rig;
-}
 
 float Weight(const RigEntry& rig, const PoseBuffers& pose, MorphChannel c) {
   return pose.weights[static_cast<size_t>(rig.face_index[static_cast<int>(c)])];

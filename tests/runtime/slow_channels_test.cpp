@@ -14,6 +14,7 @@
 
 #include "enliven/animation/default_character.h"
 #include "enliven/runtime/runtime.h"
+#include "runtime/built_in_rig.h"
 #include "slow_channels.h"
 
 namespace enliven::test {
@@ -24,14 +25,6 @@ using runtime::CharacterPool;
 using runtime::RigEntry;
 
 constexpr float kDt = 1.0f / 60.0f;
-
-std::shared_ptr<const RigEntry> BuiltInRig(const runtime::Hooks* hooks) {
-  runtime::RigEntryError error;
-  auto rig = runtime::BuildRigEntry(animation::MakeDefaultCharacterDesc(), nullptr, hooks, &error,
-                                    nullptr);
-  EXPECT_TRUE(rig) << error.message;
-  return rig;
-}
 
 size_t Slot(const RigEntry& rig, BoneRole role) {
   const int32_t bone = rig.binding.bone[static_cast<int>(role)];
