@@ -9,11 +9,13 @@
 // instruction per operation (simd_lanes.h), and the stage scatters the results into the
 // pose and the gaze frame. Written once over the lane type, it gives the scalar code's
 // bits on every width: each step below is the same float operation, in the same order,
-// as glm's quaternion and vector functions and pose_math.h's helpers.
+// as glm's quaternion and vector functions, fast_trig.h's polynomials and pose_math.h's
+// SmallRotation.
 
 #include <cstdint>
 
-#include "simd_lanes.h"
+#include "enliven/animation/fast_trig.h"
+#include "enliven/animation/simd_lanes.h"
 
 namespace enliven::runtime {
 
@@ -65,6 +67,8 @@ bool RunGazePosePassOn(int width, GazePoseBlock& b, const GazePoseConstants& c);
 
 namespace gaze_pass {
 
+using animation::Atan2Fast;
+using animation::SinCosSmall;
 using simd::And;
 
 template <class L>
@@ -87,10 +91,6 @@ V3<L> Sub(const V3<L>& a, const V3<L>& b) {
 template <class L>
 V3<L> Scale(L s, const V3<L>& a) {
   return {s * a.x, s * a.y, s * a.z};
-}
-template <class L>
-V3<L> ScaleR(const V3<L>& a, L s) {  // glm's vec * scalar: a.x * s
-  return {a.x * s, a.y * s, a.z * s};
 }
 template <class L>
 L Dot(const V3<L>& a, const V3<L>& b) {
@@ -117,48 +117,12 @@ V3<L> Rotate(const Q<L>& q, const V3<L>& v) {
   const V3<L> u{q.x, q.y, q.z};
   const V3<L> uv = Cross(u, v);
   const V3<L> uuv = Cross(u, uv);
-  return Add(v, ScaleR(Add(ScaleR(uv, q.w), uuv), L::Set(2.0f)));
+  // (Scale(s, v) is v * s bit for bit: float multiplication commutes.)
+  return Add(v, Scale(L::Set(2.0f), Add(Scale(q.w, uv), uuv)));
 }
 template <class L>
 Q<L> Select(typename L::Mask m, const Q<L>& a, const Q<L>& b) {
   return {Select(m, a.w, b.w), Select(m, a.x, b.x), Select(m, a.y, b.y), Select(m, a.z, b.z)};
-}
-
-// fast_trig.h's SinCosSmall.
-template <class L>
-void SinCos(L x, L* s, L* c) {
-  const L x2 = x * x;
-  const auto k = [](float v) { return L::Set(v); };
-  *s = x * (k(1.0f) -
-            x2 * (k(1.0f / 6.0f) -
-                  x2 * (k(1.0f / 120.0f) -
-                        x2 * (k(1.0f / 5040.0f) -
-                              x2 * (k(1.0f / 362880.0f) - x2 * k(1.0f / 39916800.0f))))));
-  *c = k(1.0f) -
-       x2 * (k(0.5f) -
-             x2 * (k(1.0f / 24.0f) -
-                   x2 * (k(1.0f / 720.0f) -
-                         x2 * (k(1.0f / 40320.0f) -
-                               x2 * (k(1.0f / 3628800.0f) - x2 * k(1.0f / 479001600.0f))))));
-}
-
-// fast_trig.h's Atan2Fast.
-template <class L>
-L Atan2(L y, L x) {
-  const auto k = [](float v) { return L::Set(v); };
-  const L ax = Abs(x), ay = Abs(y);
-  const auto x_wider = ax > ay;
-  const L hi = Select(x_wider, ax, ay);
-  const L lo = Select(x_wider, ay, ax);
-  const L t = Select(hi > k(0.0f), lo / hi, k(0.0f));
-  const L t2 = t * t;
-  L a = t * (k(0.99997726f) +
-             t2 * (k(-0.33262347f) +
-                   t2 * (k(0.19354346f) +
-                         t2 * (k(-0.11643287f) + t2 * (k(0.05265332f) - t2 * k(0.01172120f))))));
-  a = Select(ay > ax, k(1.57079633f) - a, a);
-  a = Select(x < k(0.0f), k(3.14159265f) - a, a);
-  return Select(y < k(0.0f), -a, a);
 }
 
 // gaze_stage.cpp's TanSmall.
@@ -171,7 +135,7 @@ L TanSmall(L x) {
                     x2 * (k(2.0f / 15.0f) + x2 * (k(17.0f / 315.0f) + x2 * k(62.0f / 2835.0f)))));
 }
 
-// pose_math.h's SmallRotation.
+// pose_math.h's SmallRotation (see there why the series), on lanes.
 template <class L>
 Q<L> SmallRotation(L x, L y, L z) {
   const auto k = [](float v) { return L::Set(v); };
@@ -181,24 +145,26 @@ Q<L> SmallRotation(L x, L y, L z) {
   return {inv, hx * inv, hy * inv, hz * inv};
 }
 
-// pose_math.h's YawPitchRotationFast.
+// animation::YawPitchRotation without libm, for |yaw|, |pitch| <= pi: yaw about up, then
+// pitch (> 0 up) about the turned side axis.
 template <class L>
 Q<L> YawPitchRotation(L yaw, L pitch, const V3<L>& up, const V3<L>& side) {
   L sy, cy, sp, cp;
-  SinCos(L::Set(0.5f) * yaw, &sy, &cy);
-  SinCos(L::Set(-0.5f) * pitch, &sp, &cp);
+  SinCosSmall(L::Set(0.5f) * yaw, &sy, &cy);
+  SinCosSmall(L::Set(-0.5f) * pitch, &sp, &cp);
   const Q<L> a{cy, up.x * sy, up.y * sy, up.z * sy};
   const Q<L> b{cp, side.x * sp, side.y * sp, side.z * sp};
   return Mul(a, b);
 }
 
-// pose_math.h's YawPitchDirection.
+// The unit direction at yaw/pitch from `forward` (the forward axis of that rotation). The
+// double angles from the half angles keep SinCosSmall in its range for |angle| <= pi.
 template <class L>
 V3<L> YawPitchDirection(L yaw, L pitch, const V3<L>& forward, const V3<L>& up,
                         const V3<L>& side) {
   L sy, cy, sp, cp;
-  SinCos(L::Set(0.5f) * yaw, &sy, &cy);
-  SinCos(L::Set(0.5f) * pitch, &sp, &cp);
+  SinCosSmall(L::Set(0.5f) * yaw, &sy, &cy);
+  SinCosSmall(L::Set(0.5f) * pitch, &sp, &cp);
   const L s_yaw = L::Set(2.0f) * sy * cy, c_yaw = cy * cy - sy * sy;
   const L s_pitch = L::Set(2.0f) * sp * cp, c_pitch = cp * cp - sp * sp;
   return Add(Scale(c_pitch, Add(Scale(s_yaw, side), Scale(c_yaw, forward))), Scale(s_pitch, up));
@@ -271,7 +237,7 @@ void Lanes(GazePoseBlock& b, const GazePoseConstants& c, int o) {
   // Vergence and the fixation point.
   const L half_ipd = L::Load(b.half_ipd + o);
   const L goal_distance = L::Load(b.goal_distance + o);
-  const L goal_vergence = k(2.0f) * Atan2(half_ipd, goal_distance);
+  const L goal_vergence = k(2.0f) * Atan2Fast(half_ipd, goal_distance);
   L vergence = L::Load(b.vergence + o);
   vergence = vergence + Clamp(goal_vergence - vergence, k(-c.vergence_step), k(c.vergence_step));
   vergence.Store(b.vergence + o);
@@ -297,8 +263,8 @@ void Lanes(GazePoseBlock& b, const GazePoseConstants& c, int o) {
     eye_mid = Add(eye_mid, Scale(k(0.5f), eye));
     const V3<L> v = Rotate(to_head, Sub(fixation_point, eye));
     const L x = Dot(v, side), y = Dot(v, up), z = Dot(v, forward);
-    L yaw = Clamp(Atan2(x, z), neg_range, range);
-    L pitch = Clamp(Atan2(y, Sqrt(x * x + z * z)), neg_range, range);
+    L yaw = Clamp(Atan2Fast(x, z), neg_range, range);
+    L pitch = Clamp(Atan2Fast(y, Sqrt(x * x + z * z)), neg_range, range);
     const L prev_yaw = L::Load(b.eye_yaw[e] + o), prev_pitch = L::Load(b.eye_pitch[e] + o);
     const L dy = yaw - prev_yaw, dp = pitch - prev_pitch;
     const L moved = Sqrt(dy * dy + dp * dp);
@@ -317,11 +283,11 @@ void Lanes(GazePoseBlock& b, const GazePoseConstants& c, int o) {
         .Store(b.lid_up[e] + o);
   }
   // glm::normalize: v * (1 / sqrt(dot(v, v))).
-  const V3<L> direction = ScaleR(looked, k(1.0f) / Sqrt(Dot(looked, looked)));
+  const V3<L> direction = Scale(k(1.0f) / Sqrt(Dot(looked, looked)), looked);
   Store3(direction, b.direction, o);
   Store3(eye_mid, b.eye_mid_now, o);
   const V3<L> to_target = Sub(Load3<L>(b.target_p, o), eye_mid);
-  const V3<L> to_target_unit = ScaleR(to_target, k(1.0f) / Sqrt(Dot(to_target, to_target)));
+  const V3<L> to_target_unit = Scale(k(1.0f) / Sqrt(Dot(to_target, to_target)), to_target);
   const M on = And(L::MaskFrom(b.can_be_on_target + o),
                    Dot(direction, to_target_unit) >= k(c.cos_on_target));
   Select(on, k(1.0f), k(0.0f)).Store(b.on_target + o);

@@ -13,7 +13,6 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
-#include "enliven/animation/fast_trig.h"
 #include "enliven/animation/look_at.h"
 
 namespace enliven::runtime {
@@ -30,28 +29,6 @@ inline glm::quat SmallRotation(float x, float y, float z) {
   const float e = hx * hx + hy * hy + hz * hz;
   const float inv = 1.0f - e * (0.5f - e * (0.375f - e * 0.3125f));
   return glm::quat(inv, hx * inv, hy * inv, hz * inv);
-}
-
-/// animation::YawPitchRotation without libm, for |yaw|, |pitch| <= pi: yaw about
-/// axes.up, then pitch (> 0 up) about the turned side axis.
-inline glm::quat YawPitchRotationFast(float yaw, float pitch, const glm::vec3& up,
-                                      const glm::vec3& side) {
-  float sy, cy, sp, cp;
-  animation::SinCosSmall(0.5f * yaw, &sy, &cy);
-  animation::SinCosSmall(-0.5f * pitch, &sp, &cp);
-  return glm::quat(cy, up * sy) * glm::quat(cp, side * sp);
-}
-
-/// The unit direction at yaw/pitch from `forward` (the forward axis of that rotation).
-inline glm::vec3 YawPitchDirection(float yaw, float pitch, const glm::vec3& forward,
-                                   const glm::vec3& up, const glm::vec3& side) {
-  float sy, cy, sp, cp;
-  animation::SinCosSmall(0.5f * yaw, &sy, &cy);
-  animation::SinCosSmall(0.5f * pitch, &sp, &cp);
-  // Double angles from the half angles keep the series in its range for |angle| <= pi.
-  const float s_yaw = 2.0f * sy * cy, c_yaw = cy * cy - sy * sy;
-  const float s_pitch = 2.0f * sp * cp, c_pitch = cp * cp - sp * sp;
-  return c_pitch * (s_yaw * side + c_yaw * forward) + s_pitch * up;
 }
 
 /// `v` scaled to unit length, divided by its largest component first: a huge finite

@@ -9,9 +9,10 @@
 // order, so a pass gives the scalar code's bits on any width (no FMA: the AVX2 unit is
 // built with -ffp-contract=off).
 //
-// Min, Max and Clamp follow std::min, std::max and std::clamp exactly, including which
-// operand they return for equal values (+0 and -0), which the SSE instructions do only
-// with their operands in the order used here.
+// Clamp follows std::clamp exactly, including which operand it returns for equal values
+// (+0 and -0), which the SSE instructions do only with their operands in the order used
+// here. (In the animation library, the lowest layer, so that fast_trig.h's polynomials and
+// the runtime's passes share these types.)
 
 #include <cmath>
 #include <cstdint>
@@ -23,7 +24,7 @@
 #include <immintrin.h>
 #endif
 
-namespace enliven::runtime::simd {
+namespace enliven::simd {
 
 /// One lane: plain floats (the fallback, and the reference the wide types must equal).
 struct F1 {
@@ -72,8 +73,6 @@ struct F4 {
   friend F4 Abs(F4 a) { return {_mm_andnot_ps(_mm_set1_ps(-0.0f), a.v)}; }
   friend F4 Sqrt(F4 a) { return {_mm_sqrt_ps(a.v)}; }
   // minps(x, y) is x < y ? x : y, maxps(x, y) is x > y ? x : y.
-  friend F4 Min(F4 a, F4 b) { return {_mm_min_ps(b.v, a.v)}; }
-  friend F4 Max(F4 a, F4 b) { return {_mm_max_ps(b.v, a.v)}; }
   friend F4 Clamp(F4 x, F4 lo, F4 hi) { return {_mm_max_ps(lo.v, _mm_min_ps(hi.v, x.v))}; }
   /// Lanes whose byte is not zero.
   static Mask MaskFrom(const uint8_t* p) {
@@ -105,8 +104,6 @@ struct F8 {
   friend F8 Select(Mask m, F8 a, F8 b) { return {_mm256_blendv_ps(b.v, a.v, m.m)}; }
   friend F8 Abs(F8 a) { return {_mm256_andnot_ps(_mm256_set1_ps(-0.0f), a.v)}; }
   friend F8 Sqrt(F8 a) { return {_mm256_sqrt_ps(a.v)}; }
-  friend F8 Min(F8 a, F8 b) { return {_mm256_min_ps(b.v, a.v)}; }
-  friend F8 Max(F8 a, F8 b) { return {_mm256_max_ps(b.v, a.v)}; }
   friend F8 Clamp(F8 x, F8 lo, F8 hi) {
     return {_mm256_max_ps(lo.v, _mm256_min_ps(hi.v, x.v))};
   }
@@ -118,10 +115,8 @@ struct F8 {
 inline F8::Mask And(F8::Mask a, F8::Mask b) { return {_mm256_and_ps(a.m, b.m)}; }
 #endif
 
-/// std::min, std::max and std::clamp of one lane (the wide types have their own, the
-/// same lane by lane: lo when x < lo, else hi when hi < x, else x).
-inline F1 Min(F1 a, F1 b) { return {b.v < a.v ? b.v : a.v}; }
-inline F1 Max(F1 a, F1 b) { return {a.v < b.v ? b.v : a.v}; }
+/// std::clamp of one lane (the wide types have their own, the same lane by lane: lo when
+/// x < lo, else hi when hi < x, else x).
 inline F1 Clamp(F1 x, F1 lo, F1 hi) { return {x.v < lo.v ? lo.v : (hi.v < x.v ? hi.v : x.v)}; }
 
-}  // namespace enliven::runtime::simd
+}  // namespace enliven::simd
