@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <utility>
 
 #include "enliven/mood/drive_mapping.h"
 #include "enliven/mood/profile.h"
@@ -66,6 +67,8 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
       noise_from_(HookAllocator<animation::IdleNoiseOutput>(hooks)),
       noise_to_(HookAllocator<animation::IdleNoiseOutput>(hooks)),
       fingers_stale_(HookAllocator<uint8_t>(hooks)),
+      drives_stale_(HookAllocator<uint8_t>(hooks)),
+      grip_check_(HookAllocator<uint8_t>(hooks)),
       weights_(HookAllocator<float*>(hooks)),
       time_(HookAllocator<double>(hooks)),
       expression_set_(HookAllocator<uint32_t>(hooks)),
@@ -103,6 +106,8 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
   noise_from_.reserve(capacity_);
   noise_to_.reserve(capacity_);
   fingers_stale_.reserve(capacity_);
+  drives_stale_.reserve(capacity_);
+  grip_check_.reserve(capacity_);
   weights_.reserve(capacity_);
   time_.reserve(capacity_);
   expression_set_.reserve(capacity_);
@@ -174,6 +179,8 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   noise_from_.push_back(animation::IdleNoiseOutput{});
   noise_to_.push_back(animation::IdleNoiseOutput{});
   fingers_stale_.push_back(1);
+  drives_stale_.push_back(1);
+  grip_check_.push_back(1);
   time_.push_back(0.0);
   expression_set_.push_back(0);
   pose_serial_.push_back(1);  // never 0 (pose_serial)
@@ -214,6 +221,8 @@ void CharacterPool::Destroy(uint32_t dense) {
   SwapRemove(noise_from_, dense);
   SwapRemove(noise_to_, dense);
   SwapRemove(fingers_stale_, dense);
+  SwapRemove(drives_stale_, dense);
+  SwapRemove(grip_check_, dense);
   SwapRemove(weights_, dense);
   SwapRemove(time_, dense);
   SwapRemove(expression_set_, dense);
@@ -308,13 +317,24 @@ bool CharacterPool::RunStageAlone(Stage stage, uint32_t first, uint32_t count, f
 }
 
 // 1. AI state -> smoothed affect -> profile outputs -> drives (the game's own drive
-//    settings modulated by the profile).
+//    settings modulated by the profile). The drives depend on nothing else, and those
+//    change rarely: they are recomputed only for a character whose profile output was
+//    re-evaluated or whose inputs were handed out for writing (Marked, MoodStage::game).
 void CharacterPool::RunMoodStage(uint32_t first, uint32_t count, float dt) {
   mood_.Run(first, count, dt);
-  mood::DriveMappingJob{Slice(ai_, first, count), Slice(base_, first, count),
-                        Slice(blink_drives_, first, count)}
-      .Run();
-  ApplyProfileDrives(first, count);
+  assert(count <= kUpdateGroup);
+  uint8_t due[kUpdateGroup];
+  for (uint32_t i = first; i < first + count; ++i) {
+    due[i - first] = drives_stale_[i] | mood_.output_changed(i) | mood_.game_changed(i);
+    drives_stale_[i] = 0;
+    mood_.ClearGameChanged(i);
+  }
+  ForEachDueRun(first, count, due, [&](uint32_t b, uint32_t e) {
+    mood::DriveMappingJob{Slice(ai_, b, e - b), Slice(base_, b, e - b),
+                          Slice(blink_drives_, b, e - b)}
+        .Run();
+    ApplyProfileDrives(b, e - b);
+  });
 }
 
 // 2. Body controllers and their bone offsets: the chest's rotation is the frame the gaze
@@ -338,27 +358,36 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
       slow_left_[i] = slow_span_[i];
     }
     grip_due[k] = noise_due[k] ? 1 : 0;
+    if (!grip_check_[i]) continue;  // settled on drives that have not changed since
     if (GripMoving(grip_drives_[i], grip_[i])) {
       // A drive moved: from this frame on the grip runs every frame. The time since its
       // last run is dropped, not integrated towards the new drive (that would start the
       // clench up to a period early); it only held the old one, within kGripMovingGap.
       grip_due[k] = 1;
       grip_dt_[i] = dt;
+    } else {
+      grip_check_[i] = 0;
     }
   }
-  ForEachDueRun(first, count, grip_due, grip_dt_.data(), [&](uint32_t b, uint32_t e) {
-    animation::GripJob{grip_dt_[b], &grip_params_, Slice(grip_drives_, b, e - b),
-                       Slice(grip_, b, e - b), Slice(grip_out_, b, e - b)}
-        .Run();
-    for (uint32_t i = b; i < e; ++i) grip_dt_[i] = 0.0f;
-  });
+  ForEachDueRun(
+      first, count, grip_due,
+      [&](uint32_t b, uint32_t e) {
+        animation::GripJob{grip_dt_[b], &grip_params_, Slice(grip_drives_, b, e - b),
+                           Slice(grip_, b, e - b), Slice(grip_out_, b, e - b)}
+            .Run();
+        for (uint32_t i = b; i < e; ++i) grip_dt_[i] = 0.0f;
+      },
+      grip_dt_.data());
   // The noise one span ahead of now, blended towards from where the last run left it.
-  ForEachDueRun(first, count, noise_due, slow_span_.data(), [&](uint32_t b, uint32_t e) {
-    for (uint32_t i = b; i < e; ++i) noise_from_[i] = noise_to_[i];
-    animation::IdleNoiseJob{slow_span_[b], &noise_params_, Slice(noise_drives_, b, e - b),
-                            Slice(noise_, b, e - b), Slice(noise_to_, b, e - b)}
-        .Run();
-  });
+  ForEachDueRun(
+      first, count, noise_due,
+      [&](uint32_t b, uint32_t e) {
+        for (uint32_t i = b; i < e; ++i) noise_from_[i] = noise_to_[i];
+        animation::IdleNoiseJob{slow_span_[b], &noise_params_, Slice(noise_drives_, b, e - b),
+                                Slice(noise_, b, e - b), Slice(noise_to_, b, e - b)}
+            .Run();
+      },
+      slow_span_.data());
   for (uint32_t i = first; i < first + count; ++i) {
     // (A span of 0 is a frame of dt 0 at period 0: the noise is where the run left it.)
     const float t = slow_span_[i] > 0.0f ? 1.0f - slow_left_[i] / slow_span_[i] : 1.0f;
@@ -434,7 +463,7 @@ void CharacterPool::ApplyProfileDrives(uint32_t first, uint32_t count) {
   const int grip_tension = mood::ProfileOutputIndex(ProfileDrive::kGripTension);
   for (uint32_t i = first; i < first + count; ++i) {
     const mood::ProfileOutput& po = mood_.output(i);
-    const GameDrives& game = mood_.game(i);
+    const GameDrives& game = std::as_const(mood_).game(i);  // (read: not marked changed)
     animation::BlinkDrives& b = blink_drives_[i];
     b.rate_per_min = std::min(b.rate_per_min * po.Drive(ProfileDrive::kBlinkRateScale), 60.0f);
     b.reopen_scale = po.Drive(ProfileDrive::kBlinkReopenScale);
@@ -466,6 +495,7 @@ void CharacterPool::ApplyProfileDrives(uint32_t first, uint32_t count) {
     GazeInput& gaze = gaze_.input(i);
     gaze.wander_pitch_offset = po.Drive(ProfileDrive::kGazePitchOffsetDeg) * kDeg;
     gaze.conversation = static_cast<uint8_t>(ai_[i].mode);
+    grip_check_[i] = 1;
   }
 }
 

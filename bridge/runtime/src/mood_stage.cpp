@@ -90,6 +90,7 @@ MoodStage::MoodStage(const Hooks* h)
       profile_version_(HookAllocator<uint32_t>(h)),
       overrides_(HookAllocator<std::shared_ptr<mood::ProfileOverrides>>(h)),
       game_(HookAllocator<GameDrives>(h)),
+      game_changed_(HookAllocator<uint8_t>(h)),
       output_(HookAllocator<mood::ProfileOutput>(h)),
       output_changed_(HookAllocator<uint8_t>(h)),
       settled_(HookAllocator<uint8_t>(h)),
@@ -103,6 +104,7 @@ void MoodStage::Reserve(uint32_t n) {
   profile_version_.reserve(n);
   overrides_.reserve(n);
   game_.reserve(n);
+  game_changed_.reserve(n);
   output_.reserve(n);
   output_changed_.reserve(n);
   settled_.reserve(n);
@@ -117,6 +119,7 @@ void MoodStage::Push() {
   profile_version_.push_back(kStale);
   overrides_.push_back(nullptr);
   game_.push_back(GameDrives{});
+  game_changed_.push_back(1);
   // Evaluated once now, so that the first frame's drives are the profile's.
   mood::ProfileOutput out{};
   const mood::AffectState* s = &state_.back();
@@ -137,6 +140,7 @@ void MoodStage::SwapRemove(uint32_t i) {
   Remove(profile_version_, i);
   Remove(overrides_, i);
   Remove(game_, i);
+  Remove(game_changed_, i);
   Remove(output_, i);
   Remove(output_changed_, i);
   Remove(settled_, i);

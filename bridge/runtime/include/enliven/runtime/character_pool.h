@@ -81,12 +81,19 @@ class CharacterPool {
   /// order). False when kMaxConcurrentUpdates updates are running.
   bool RunStageAlone(Stage stage, uint32_t first, uint32_t count, float dt);
 
-  // Per-character access by dense index.
-  mood::AiState& ai(uint32_t i) { return ai_[i]; }
-  mood::BaseDrives& base(uint32_t i) { return base_[i]; }
-  animation::BreathingDrives& breathing_drives(uint32_t i) { return breathing_drives_[i]; }
-  animation::GripDrives& grip_drives(uint32_t i) { return grip_drives_[i]; }
-  animation::IdleNoiseDrives& noise_drives(uint32_t i) { return noise_drives_[i]; }
+  // Per-character access by dense index. The controllers' drives are recomputed only when
+  // what they come from may have changed (RunMoodStage): handing out one of these for
+  // writing marks the character's drives for the next frame, as a changed profile output
+  // or mood().game(i) do. The drives themselves are the pool's: the next recomputation
+  // overwrites what a caller wrote into them, except the grip's holds.
+  mood::AiState& ai(uint32_t i) { return *Marked(i, &ai_[i]); }
+  const mood::AiState& ai(uint32_t i) const { return ai_[i]; }
+  mood::BaseDrives& base(uint32_t i) { return *Marked(i, &base_[i]); }
+  animation::BreathingDrives& breathing_drives(uint32_t i) {
+    return *Marked(i, &breathing_drives_[i]);
+  }
+  animation::GripDrives& grip_drives(uint32_t i) { return *Marked(i, &grip_drives_[i]); }
+  animation::IdleNoiseDrives& noise_drives(uint32_t i) { return *Marked(i, &noise_drives_[i]); }
   animation::BlinkState& blink(uint32_t i) { return blink_[i]; }
   const animation::BlinkParams& blink_params() const { return blink_params_; }
   /// Lid closure by blinks alone (before the gaze's share), per eye (0 left).
@@ -161,6 +168,12 @@ class CharacterPool {
   void RunExpressions(uint32_t first, uint32_t count, uint32_t update_slot);
   void RunRetargetStage(uint32_t first, uint32_t count);
   void ApplyProfileDrives(uint32_t first, uint32_t count);
+  /// Marks character i's drives for recomputation at its next mood stage; returns p.
+  template <typename T>
+  T* Marked(uint32_t i, T* p) {
+    drives_stale_[i] = 1;
+    return p;
+  }
   void WriteFace(uint32_t i, bool base);
   void RunRetarget(uint32_t i);
   uint32_t ExpressionSlotOf(uint32_t id) const;
@@ -205,6 +218,12 @@ class CharacterPool {
   Vec<animation::IdleNoiseOutput> noise_from_;  ///< The noise at the last run...
   Vec<animation::IdleNoiseOutput> noise_to_;    ///< ... and one span after it.
   Vec<uint8_t> fingers_stale_;  ///< Write the fingers at the next full frame.
+  /// An input of the drives was handed out for writing (Marked): recompute them.
+  Vec<uint8_t> drives_stale_;
+  /// The grip's drives changed since it was last seen settled (GripMoving false): look
+  /// again. A settled grip stays settled while its drives hold, as each run only brings
+  /// its smoothed drives nearer to them.
+  Vec<uint8_t> grip_check_;
   Vec<float*> weights_;  ///< pose_[i].weights.data(), for the write pass.
   Vec<double> time_;
   Vec<uint32_t> expression_set_;  ///< Slot + 1 in expression_sets_; 0: none.

@@ -82,11 +82,18 @@ class MoodStage {
   mood::AffectTargets& targets(uint32_t i) { return targets_[i]; }
   const mood::AffectTargets& targets(uint32_t i) const { return targets_[i]; }
   const mood::AffectState& state(uint32_t i) const { return state_[i]; }
-  GameDrives& game(uint32_t i) { return game_[i]; }
+  /// The game's drives; handing them out for writing marks them changed (game_changed).
+  GameDrives& game(uint32_t i) {
+    game_changed_[i] = 1;
+    return game_[i];
+  }
   const GameDrives& game(uint32_t i) const { return game_[i]; }
   const mood::ProfileOutput& output(uint32_t i) const { return output_[i]; }
   /// Whether the last Run re-evaluated character i's profile output (it may have changed).
   bool output_changed(uint32_t i) const { return output_changed_[i] != 0; }
+  /// Whether game(i) was handed out for writing since ClearGameChanged(i) (or creation).
+  bool game_changed(uint32_t i) const { return game_changed_[i] != 0; }
+  void ClearGameChanged(uint32_t i) { game_changed_[i] = 0; }
 
   uint32_t profile_slot(uint32_t i) const { return profile_[i]; }
   void SetProfileSlot(uint32_t i, uint32_t slot);
@@ -112,6 +119,7 @@ class MoodStage {
   Vec<uint32_t> profile_version_;     ///< Its version when evaluated; ~0: re-evaluate.
   Vec<std::shared_ptr<mood::ProfileOverrides>> overrides_;
   Vec<GameDrives> game_;
+  Vec<uint8_t> game_changed_;
   Vec<mood::ProfileOutput> output_;
   Vec<uint8_t> output_changed_;
   Vec<uint8_t> settled_;  ///< The affect is at its targets (mood::AffectSettled) ...
