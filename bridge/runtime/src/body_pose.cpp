@@ -146,7 +146,9 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
     // The local frame of a bone is its model rest rotation (without the rig's scale).
     const glm::quat rest = RigidRotation(model[b]);
     const glm::vec3 local = glm::normalize(glm::inverse(rest) * axis_model[f.hand]);
-    body.fingers.push_back({body.slot[static_cast<int>(f.role)], f.hand, f.finger, f.joint, local});
+    const auto curl = static_cast<uint8_t>(
+        (f.hand * animation::kGripFingerCount + f.finger) * animation::kGripJointCount + f.joint);
+    body.fingers.push_back({body.slot[static_cast<int>(f.role)], curl, local});
   }
   return body;
 }
@@ -192,10 +194,8 @@ void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& 
   ENLIVEN_NOISE_VECTOR_LOOP
   for (int k = 0; k < kCurls; ++k) HalfAngleSinCos(0.5f * curl[k], &sin_half[k], &cos_half[k]);
   for (const BodyBinding::FingerJoint& f : body.fingers) {
-    const int k =
-        (f.hand * animation::kGripFingerCount + f.finger) * animation::kGripJointCount + f.joint;
-    const float s = sin_half[k];
-    offsets[f.slot].rotation = glm::quat(cos_half[k], f.axis.x * s, f.axis.y * s, f.axis.z * s);
+    const float s = sin_half[f.curl];
+    offsets[f.slot].rotation = glm::quat(cos_half[f.curl], f.axis.x * s, f.axis.y * s, f.axis.z * s);
   }
 }
 

@@ -27,7 +27,7 @@ struct BodyBinding {
   /// One curled finger joint: which offset it is, which curl it takes, about which axis.
   struct FingerJoint {
     int16_t slot;
-    uint8_t hand, finger, joint;
+    uint8_t curl;    ///< Index into GripOutput::curl_rad, flattened ([hand][finger][joint]).
     glm::vec3 axis;  ///< Flexion axis in the bone's local rest frame (unit).
   };
   std::vector<FingerJoint> fingers;
