@@ -3,7 +3,6 @@
 #include "enliven/runtime/mood_stage.h"
 
 #include <algorithm>
-#include <cstring>
 
 namespace enliven::runtime {
 namespace {
@@ -94,7 +93,7 @@ MoodStage::MoodStage(const Hooks* h)
       output_(HookAllocator<mood::ProfileOutput>(h)),
       output_changed_(HookAllocator<uint8_t>(h)),
       settled_(HookAllocator<uint8_t>(h)),
-      settled_on_(HookAllocator<mood::AffectTargets>(h)) {}
+      targets_changed_(HookAllocator<uint8_t>(h)) {}
 
 void MoodStage::Reserve(uint32_t n) {
   targets_.reserve(n);
@@ -108,7 +107,7 @@ void MoodStage::Reserve(uint32_t n) {
   output_.reserve(n);
   output_changed_.reserve(n);
   settled_.reserve(n);
-  settled_on_.reserve(n);
+  targets_changed_.reserve(n);
 }
 
 void MoodStage::Push() {
@@ -129,7 +128,7 @@ void MoodStage::Push() {
   output_.push_back(out);
   output_changed_.push_back(1);
   settled_.push_back(0);
-  settled_on_.push_back(mood::AffectTargets{});
+  targets_changed_.push_back(1);
 }
 
 void MoodStage::SwapRemove(uint32_t i) {
@@ -144,7 +143,7 @@ void MoodStage::SwapRemove(uint32_t i) {
   Remove(output_, i);
   Remove(output_changed_, i);
   Remove(settled_, i);
-  Remove(settled_on_, i);
+  Remove(targets_changed_, i);
 }
 
 void MoodStage::SetProfileSlot(uint32_t i, uint32_t slot) {
@@ -193,10 +192,10 @@ void MoodStage::Run(uint32_t first, uint32_t count, float dt) {
   uint32_t run = first;
   for (uint32_t i = first; i < first + count; ++i) {
     // Only this stage writes the state, and not while it is settled: with the same
-    // targets it still is (a compare of 52 bytes instead of the check's 13 clamps).
-    if (!settled_[i] || std::memcmp(&targets_[i], &settled_on_[i], sizeof(targets_[i])) != 0) {
+    // targets it still is (a flag instead of the check's 13 clamps).
+    if (!settled_[i] || targets_changed_[i]) {
       settled_[i] = mood::AffectSettled(targets_[i], state_[i]) ? 1 : 0;
-      if (settled_[i]) settled_on_[i] = targets_[i];
+      targets_changed_[i] = 0;
     }
     if (settled_[i]) {
       integrate(run, i);

@@ -79,7 +79,11 @@ class MoodStage {
   ProfileTable& profiles() { return profiles_; }
   const ProfileTable& profiles() const { return profiles_; }
 
-  mood::AffectTargets& targets(uint32_t i) { return targets_[i]; }
+  /// Handing them out for writing wakes a settled affect (it checks them at its next Run).
+  mood::AffectTargets& targets(uint32_t i) {
+    targets_changed_[i] = 1;
+    return targets_[i];
+  }
   const mood::AffectTargets& targets(uint32_t i) const { return targets_[i]; }
   const mood::AffectState& state(uint32_t i) const { return state_[i]; }
   /// The game's drives; handing them out for writing marks them changed (game_changed).
@@ -123,7 +127,7 @@ class MoodStage {
   Vec<mood::ProfileOutput> output_;
   Vec<uint8_t> output_changed_;
   Vec<uint8_t> settled_;  ///< The affect is at its targets (mood::AffectSettled) ...
-  Vec<mood::AffectTargets> settled_on_;  ///< ... these, bit for bit: unchanged, it still is.
+  Vec<uint8_t> targets_changed_;  ///< ... and they were not handed out since: it still is.
 };
 
 }  // namespace enliven::runtime
