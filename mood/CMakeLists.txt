@@ -10,3 +10,10 @@ target_include_directories(enliven_mood PUBLIC include PRIVATE src)
 set_target_properties(enliven_mood PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(enliven_mood PUBLIC enliven_animation PRIVATE enliven_warnings enliven_codegen nlohmann_json::nlohmann_json)
+# The profile evaluates four characters at once with SSE2 intrinsics and one alone in plain
+# float, and both must give the same bits: no fused multiply-adds in either, whatever -m
+# flags a build adds (GCC fuses intrinsics' multiplies and adds too).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(src/curve.cpp src/profile.cpp PROPERTIES
+    COMPILE_OPTIONS "-ffp-contract=off")
+endif()

@@ -2,6 +2,10 @@
 // SPDX-License-Identifier: MIT
 #include "enliven/mood/curve.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <cmath>
 #include <cstdio>
 #include <type_traits>
@@ -147,8 +151,14 @@ float Curve::Evaluate(float x) const {
   u = u < hi ? u : hi;
   // u >= knot_[0], so count >= 1; the +inf padding never counts. A fixed trip count of
   // compares vectorises, where a binary search would branch unpredictably per character.
+  // Most curves have 2-4 keys (the default profile's are lines): their first four knots
+  // hold every one that can count, in one vector compare instead of four.
   int count = 0;
-  for (int i = 0; i < kMaxCurveKeys; ++i) count += knot_[i] <= u ? 1 : 0;
+  if (key_count_ <= 4) {
+    for (int i = 0; i < 4; ++i) count += knot_[i] <= u ? 1 : 0;
+  } else {
+    for (int i = 0; i < kMaxCurveKeys; ++i) count += knot_[i] <= u ? 1 : 0;
+  }
   const int s = count - 1;
   float t = (u - knot_[s]) * inv_width_[s];
   t = t < 1.0f ? t : 1.0f;  // Rounding of 1 / width may land a hair past the next key.
@@ -157,6 +167,58 @@ float Curve::Evaluate(float x) const {
   y = y > output_min_ ? y : output_min_;
   y = y < output_max_ ? y : output_max_;
   return y;
+}
+
+void Curve::Evaluate4(const float* x, float* y) const {
+#if defined(__SSE2__)
+  if (key_count_ > 4) {
+#endif
+    for (int k = 0; k < 4; ++k) y[k] = Evaluate(x[k]);
+    return;
+#if defined(__SSE2__)
+  }
+  // Evaluate's steps in the same order on four lanes, with the same bits, NaN and signed
+  // zeros included: its a > b ? a : b is maxps(a, b) and a < b ? a : b minps(a, b) (each
+  // returns its second operand when the compare fails), other ternaries are selects.
+  auto select = [](__m128 mask, __m128 a, __m128 b) {
+    return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
+  };
+  const int last = key_count_ - 1;
+  const __m128 lo = _mm_set1_ps(knot_[0]);
+  const __m128 hi = _mm_set1_ps(knot_[last]);
+  __m128 u = _mm_loadu_ps(x);
+  u = _mm_min_ps(_mm_max_ps(u, lo), hi);
+  // The segment's knot, width and coefficients among those before the last key: knots
+  // increase, so each key whose knot is <= u overrides the one before. (A line, the most
+  // common curve, has only segment 0.)
+  __m128 knot = lo;
+  __m128 inv_width = _mm_set1_ps(inv_width_[0]);
+  __m128 q[4];
+  for (int c = 0; c < 4; ++c) q[c] = _mm_set1_ps(coeff_[0][c]);
+  for (int s = 1; s < last; ++s) {
+    const __m128 k = _mm_set1_ps(knot_[s]);
+    const __m128 in = _mm_cmple_ps(k, u);
+    knot = select(in, k, knot);
+    inv_width = select(in, _mm_set1_ps(inv_width_[s]), inv_width);
+    for (int c = 0; c < 4; ++c) q[c] = select(in, _mm_set1_ps(coeff_[s][c]), q[c]);
+  }
+  const __m128 one = _mm_set1_ps(1.0f);
+  __m128 t = _mm_mul_ps(_mm_sub_ps(u, knot), inv_width);
+  t = _mm_min_ps(t, one);
+  __m128 v = _mm_add_ps(q[2], _mm_mul_ps(t, q[3]));
+  v = _mm_add_ps(q[1], _mm_mul_ps(t, v));
+  v = _mm_add_ps(q[0], _mm_mul_ps(t, v));
+  // At the last key (u clamped onto it) Evaluate takes the flat segment with t = +0: its
+  // polynomial at 0, computed as Evaluate does.
+  const float* f = coeff_[last];
+  const float t0 = (knot_[last] - knot_[last]) * inv_width_[last];
+  const float flat = f[0] + t0 * (f[1] + t0 * (f[2] + t0 * f[3]));
+  v = select(_mm_cmple_ps(hi, u), _mm_set1_ps(flat), v);
+  const __m128 out_lo = _mm_set1_ps(output_min_);
+  const __m128 out_hi = _mm_set1_ps(output_max_);
+  v = _mm_min_ps(_mm_max_ps(v, out_lo), out_hi);
+  _mm_storeu_ps(y, v);
+#endif
 }
 
 }  // namespace enliven::mood

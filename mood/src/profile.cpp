@@ -2,6 +2,10 @@
 // SPDX-License-Identifier: MIT
 #include "enliven/mood/profile.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -312,44 +316,30 @@ bool ProfileJob::Run() const {
   const Profile::Term* terms = p.terms_.data();
   const Profile::Input* weights = p.inputs_.data();
   const Curve* curves = p.curves_.data();
-  for (size_t s = 0; s < states.size(); ++s) {
+  // The inputs of state s, finite and in their ranges.
+  const auto inputs_of = [&](size_t s, float* in) {
     const AffectState& st = states[s];
-    const ProfileOverrides* ov = overrides.empty() ? nullptr : overrides[s];
-    float in[kProfileInputCount] = {st.fatigue, st.pain, st.effective_pleasure,
-                                    st.effective_arousal, st.effective_dominance};
+    in[0] = st.fatigue;
+    in[1] = st.pain;
+    in[2] = st.effective_pleasure;
+    in[3] = st.effective_arousal;
+    in[4] = st.effective_dominance;
     for (int e = 0; e < kEmotionCount; ++e) in[5 + e] = st.emotion[e];
     for (int i = 0; i < kProfileInputCount; ++i) {
       const float v = std::isfinite(in[i]) ? in[i] : 0.0f;
       in[i] = std::clamp(v, InputMin(i), 1.0f);
     }
-
-    float value[kProfileOutputCount];
-    std::memcpy(value, p.base_, sizeof(value));
-    if (ov != nullptr)
-      for (int i = 0; i < ov->base_count; ++i) value[ov->base[i].output] = ov->base[i].value;
-    const bool curve_overrides = ov != nullptr && ov->curve_count > 0;
-
-    for (size_t t = 0; t < term_count; ++t) {
-      const Profile::Term& term = terms[t];
-      float x = 0.0f;
-      for (int k = 0; k < term.input_count; ++k) {
-        const Profile::Input& w = weights[term.first_input + k];
-        x += w.weight * in[w.input];
-      }
-      const Curve* curve = &curves[t];
-      if (curve_overrides) {
-        for (int i = 0; i < ov->curve_count; ++i)
-          if (ov->curve[i].term == t) curve = &ov->curve[i].curve;
-      }
-      const float y = curve->Evaluate(x);
-      float& out = value[term.output];
-      out = term.combine == static_cast<uint8_t>(ProfileCombine::kMax) ? std::max(out, y) : out + y;
-    }
-
+  };
+  // The summed outputs (value[o * stride]) clamped into outputs[s], and the lids' blink
+  // suppression from them.
+  const auto finish = [&](const float* value, size_t stride, size_t s) {
     ProfileOutput& result = outputs[s];
-    // fmax/fmin so that an inf - inf (huge weights on both sides) cannot leave a NaN.
+    // Selects, not std::clamp, so that an inf - inf (huge weights on both sides) cannot
+    // leave a NaN: it fails the first compare and takes the minimum, as fmax/fmin would
+    // (which GCC calls in libm: a fifth of the evaluation).
     const auto clamped = [&](int o) {
-      return std::fmin(std::fmax(value[o], p.min_[o]), p.max_[o]);
+      const float v = value[o * stride] > p.min_[o] ? value[o * stride] : p.min_[o];
+      return v < p.max_[o] ? v : p.max_[o];
     };
     for (int c = 0; c < kMorphChannelCount; ++c) result.face[c] = clamped(c);
     for (int d = 0; d < kProfileDriveCount; ++d) result.drive[d] = clamped(kMorphChannelCount + d);
@@ -363,6 +353,80 @@ bool ProfileJob::Run() const {
         blocked = blocked || ((o.eyes & eye) && result.face[o.channel] > 0.0f);
       result.blink_suppression[e] = blocked ? 1.0f : std::min(blend, 1.0f);
     }
+  };
+  const auto combine = [](uint8_t how, float out, float y) {
+    return how == static_cast<uint8_t>(ProfileCombine::kMax) ? std::max(out, y) : out + y;
+  };
+
+  size_t s = 0;
+#if defined(__SSE2__)
+  // Four characters without overrides at a time: each term's inputs, curve and combine
+  // across them (Curve::Evaluate4), in the same operations and order as one at a time, so
+  // a character's output does not depend on its neighbours. std::max(out, y) is
+  // out < y ? y : out, which is maxps(y, out) (it returns out when the compare fails).
+  constexpr size_t kLanes = 4;
+  const auto plain = [&](size_t k) { return overrides.empty() || overrides[k] == nullptr; };
+  while (s + kLanes <= states.size()) {
+    bool all_plain = true;
+    for (size_t l = 0; l < kLanes; ++l) all_plain = all_plain && plain(s + l);
+    if (!all_plain) break;
+    alignas(16) float lanes[kProfileInputCount][kLanes];
+    for (size_t l = 0; l < kLanes; ++l) {
+      float one[kProfileInputCount];
+      inputs_of(s + l, one);
+      for (int i = 0; i < kProfileInputCount; ++i) lanes[i][l] = one[i];
+    }
+    __m128 in[kProfileInputCount];
+    for (int i = 0; i < kProfileInputCount; ++i) in[i] = _mm_load_ps(lanes[i]);
+    __m128 value[kProfileOutputCount];
+    for (int o = 0; o < kProfileOutputCount; ++o) value[o] = _mm_set1_ps(p.base_[o]);
+    for (size_t t = 0; t < term_count; ++t) {
+      const Profile::Term& term = terms[t];
+      __m128 x = _mm_setzero_ps();
+      for (int k = 0; k < term.input_count; ++k) {
+        const Profile::Input& w = weights[term.first_input + k];
+        x = _mm_add_ps(x, _mm_mul_ps(_mm_set1_ps(w.weight), in[w.input]));
+      }
+      alignas(16) float xs[kLanes], ys[kLanes];
+      _mm_store_ps(xs, x);
+      curves[t].Evaluate4(xs, ys);
+      const __m128 y = _mm_load_ps(ys);
+      __m128& out = value[term.output];
+      out = term.combine == static_cast<uint8_t>(ProfileCombine::kMax) ? _mm_max_ps(y, out)
+                                                                       : _mm_add_ps(out, y);
+    }
+    alignas(16) float summed[kProfileOutputCount][kLanes];
+    for (int o = 0; o < kProfileOutputCount; ++o) _mm_store_ps(summed[o], value[o]);
+    for (size_t l = 0; l < kLanes; ++l) finish(&summed[0][l], kLanes, s + l);
+    s += kLanes;
+  }
+#endif
+
+  // The rest (and characters with overrides) one at a time.
+  for (; s < states.size(); ++s) {
+    const ProfileOverrides* ov = overrides.empty() ? nullptr : overrides[s];
+    float in[kProfileInputCount];
+    inputs_of(s, in);
+    float value[kProfileOutputCount];
+    std::memcpy(value, p.base_, sizeof(value));
+    if (ov != nullptr)
+      for (int i = 0; i < ov->base_count; ++i) value[ov->base[i].output] = ov->base[i].value;
+    const bool curve_overrides = ov != nullptr && ov->curve_count > 0;
+    for (size_t t = 0; t < term_count; ++t) {
+      const Profile::Term& term = terms[t];
+      float x = 0.0f;
+      for (int k = 0; k < term.input_count; ++k) {
+        const Profile::Input& w = weights[term.first_input + k];
+        x += w.weight * in[w.input];
+      }
+      const Curve* curve = &curves[t];
+      if (curve_overrides) {
+        for (int i = 0; i < ov->curve_count; ++i)
+          if (ov->curve[i].term == t) curve = &ov->curve[i].curve;
+      }
+      value[term.output] = combine(term.combine, value[term.output], curve->Evaluate(x));
+    }
+    finish(value, 1, s);
   }
   return true;
 }

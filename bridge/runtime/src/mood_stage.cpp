@@ -203,21 +203,42 @@ void MoodStage::Run(uint32_t first, uint32_t count, float dt) {
     }
   }
   integrate(run, first + count);
+  // The profile of each character whose state moved (or whose profile changed), for runs
+  // of neighbours on one profile at once (ProfileJob takes four characters a step); a
+  // character with overrides alone.
   for (uint32_t i = first; i < first + count; ++i) {
-    const uint32_t slot = profile_[i];
-    const uint32_t version = profiles_.version(slot);
-    output_changed_[i] = 0;
-    if (profile_version_[i] == version && (settled_[i] || !Moved(state_[i], evaluated_[i])))
-      continue;
-    output_changed_[i] = 1;
-    const mood::ProfileOverrides* o = overrides_[i].get();
-    mood::ProfileJob job{&profiles_.at(slot), std::span<const mood::AffectState>(&state_[i], 1),
-                         std::span<mood::ProfileOutput>(&output_[i], 1),
+    const uint32_t version = profiles_.version(profile_[i]);
+    const bool due =
+        profile_version_[i] != version || (!settled_[i] && Moved(state_[i], evaluated_[i]));
+    output_changed_[i] = due ? 1 : 0;
+  }
+  auto evaluate = [&](uint32_t b, uint32_t e) {
+    const mood::ProfileOverrides* o = overrides_[b].get();
+    mood::ProfileJob job{&profiles_.at(profile_[b]),
+                         std::span<const mood::AffectState>(state_.data() + b, e - b),
+                         std::span<mood::ProfileOutput>(output_.data() + b, e - b),
                          o ? std::span<const mood::ProfileOverrides* const>(&o, 1)
                            : std::span<const mood::ProfileOverrides* const>()};
-    if (!job.Run()) continue;  // overrides that do not fit: keep the last output
-    evaluated_[i] = state_[i];
-    profile_version_[i] = version;
+    if (!job.Run()) return;  // overrides that do not fit: keep the last output
+    const uint32_t version = profiles_.version(profile_[b]);
+    for (uint32_t i = b; i < e; ++i) {
+      evaluated_[i] = state_[i];
+      profile_version_[i] = version;
+    }
+  };
+  uint32_t i = first;
+  while (i < first + count) {
+    if (!output_changed_[i]) {
+      ++i;
+      continue;
+    }
+    uint32_t j = i + 1;
+    if (!overrides_[i])
+      while (j < first + count && output_changed_[j] && !overrides_[j] &&
+             profile_[j] == profile_[i])
+        ++j;
+    evaluate(i, j);
+    i = j;
   }
 }
 

@@ -80,6 +80,9 @@ class Curve {
   /// the last key's y; NaN reads as the first key's x (so returns its y, clamped). Never
   /// NaN or infinite. Branch-free, no allocation: safe to call from per-frame code.
   float Evaluate(float x) const;
+  /// Evaluate at four x at once (four characters on one curve), bit for bit the same: y[k]
+  /// = Evaluate(x[k]). Curves of up to 4 keys run as one SSE2 vector; longer ones per x.
+  void Evaluate4(const float* x, float* y) const;
 
   int key_count() const { return key_count_; }
   float x_min() const { return knot_[0]; }
