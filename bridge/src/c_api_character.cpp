@@ -218,7 +218,7 @@ enl_result enl_character_get_bone_poses(const enl_context* context, enl_characte
                   capacity, n);
     for (uint32_t b = 0; b < n; ++b) {
       const auto bone = static_cast<uint32_t>(rig.driven_bones[b]);
-      const enliven::animation::Transform& offset = pose.offsets[b];
+      const enliven::animation::Transform offset = pose.offset(b);
       if (space == ENL_BONE_SPACE_OFFSET) {
         WritePose(offset, bone, &out_poses[b]);
       } else {

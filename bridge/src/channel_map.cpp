@@ -54,8 +54,8 @@ void PoseGatherJob::Run() const {
     // so its LOCAL is its rest.
     animation::Transform t;
     if (slot >= 0)
-      t = local ? animation::ApplyOffset(map->rest[j], pose->offsets[static_cast<size_t>(slot)])
-                : pose->offsets[static_cast<size_t>(slot)];
+      t = local ? animation::ApplyOffset(map->rest[j], pose->offset(static_cast<uint32_t>(slot)))
+                : pose->offset(static_cast<uint32_t>(slot));
     else if (local)
       t = map->rest[j];
     if (rotations) {

@@ -45,10 +45,14 @@ void ChangeAnInput(CharacterPool& pool, uint32_t i, std::mt19937& rng) {
 }
 
 bool SamePose(const runtime::PoseBuffers& a, const runtime::PoseBuffers& b) {
-  return a.weights.size() == b.weights.size() && a.offsets.size() == b.offsets.size() &&
-         std::memcmp(a.weights.data(), b.weights.data(), a.weights.size() * sizeof(float)) == 0 &&
-         std::memcmp(a.offsets.data(), b.offsets.data(),
-                     a.offsets.size() * sizeof(animation::Transform)) == 0;
+  if (a.weights.size() != b.weights.size() || a.bone_count() != b.bone_count()) return false;
+  if (std::memcmp(a.weights.data(), b.weights.data(), a.weights.size() * sizeof(float)) != 0)
+    return false;
+  for (uint32_t k = 0; k < a.bone_count(); ++k) {
+    const animation::Transform ta = a.offset(k), tb = b.offset(k);
+    if (std::memcmp(&ta, &tb, sizeof(ta)) != 0) return false;
+  }
+  return true;
 }
 
 TEST(Drives, RecomputedOnlyOnChangeTheyGiveThePoseOfEveryFrame) {

@@ -34,7 +34,7 @@ glm::vec3 HeadForward(const RigEntry& rig, const PoseBuffers& pose) {
   for (BoneRole role : {BoneRole::kNeck, BoneRole::kHead}) {
     const int32_t bone = rig.binding.bone[static_cast<int>(role)];
     for (size_t k = 0; k < rig.driven_bones.size(); ++k)
-      if (rig.driven_bones[k] == bone) q = q * pose.offsets[k].rotation;
+      if (rig.driven_bones[k] == bone) q = q * pose.rotations[k];
   }
   return q * glm::vec3(0.0f, 0.0f, 1.0f);
 }

@@ -78,9 +78,9 @@ struct CrowdRun {
       pool.Update(0, pool.size(), kDt);
       if (f < 120) continue;  // past the first runs
       for (uint32_t c = 0; c < pool.size(); ++c) {
-        const auto& offsets = pool.pose(c).offsets;
-        chest_yaw[c].Add(2.0f * offsets[chest].rotation.y);  // small angle about up
-        finger[c].Add(glm::angle(offsets[index].rotation));
+        const auto& rotations = pool.pose(c).rotations;
+        chest_yaw[c].Add(2.0f * rotations[chest].y);  // small angle about up
+        finger[c].Add(glm::angle(rotations[index]));
       }
     }
   }
@@ -144,7 +144,7 @@ TEST(SlowChannels, AClenchIsNotSteppedByTheLowRate) {
     const size_t index = Slot(*rig, BoneRole::kLeftIndexProximal);
     for (int f = 0; f < 90; ++f) {
       pool.Update(0, 1, kDt);
-      curl[r][f] = glm::angle(pool.pose(0).offsets[index].rotation);
+      curl[r][f] = glm::angle(pool.pose(0).rotations[index]);
     }
   }
   float worst = 0;
@@ -168,17 +168,17 @@ TEST(SlowChannels, APausedFrameChangesNothingAtEitherPeriod) {
     pool.set_slow_period(period);
     pool.Create({rig, 3});
     pool.Update(0, 1, 0.0f);  // the very first frame paused
-    for (const animation::Transform& t : pool.pose(0).offsets)
-      for (int c = 0; c < 4; ++c) ASSERT_TRUE(std::isfinite(t.rotation[c])) << "period " << period;
+    for (const glm::quat& q : pool.pose(0).rotations)
+      for (int c = 0; c < 4; ++c) ASSERT_TRUE(std::isfinite(q[c])) << "period " << period;
     for (int f = 0; f < 30; ++f) pool.Update(0, 1, kDt);
-    const std::vector<animation::Transform> before(pool.pose(0).offsets.begin(),
-                                                   pool.pose(0).offsets.end());
+    const std::vector<glm::quat> before(pool.pose(0).rotations.begin(),
+                                        pool.pose(0).rotations.end());
     for (int f = 0; f < 3; ++f) pool.Update(0, 1, 0.0f);
-    const auto& after = pool.pose(0).offsets;
+    const auto& after = pool.pose(0).rotations;
     for (size_t k = 0; k < before.size(); ++k) {
       for (int c = 0; c < 4; ++c) {
-        ASSERT_TRUE(std::isfinite(after[k].rotation[c])) << "period " << period << " bone " << k;
-        EXPECT_EQ(after[k].rotation[c], before[k].rotation[c]) << "period " << period << " bone " << k;
+        ASSERT_TRUE(std::isfinite(after[k][c])) << "period " << period << " bone " << k;
+        EXPECT_EQ(after[k][c], before[k][c]) << "period " << period << " bone " << k;
       }
     }
   }

@@ -155,27 +155,25 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
 
 void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& breathing,
                      const animation::GripOutput& grip, const animation::IdleNoiseOutput& noise,
-                     bool fingers, animation::Transform* offsets) {
-  auto slot = [&](BoneRole r) -> animation::Transform& {
-    return offsets[body.slot[static_cast<int>(r)]];
-  };
-  slot(BoneRole::kBreastbone).scale =
+                     bool fingers, PoseBuffers& pose) {
+  auto slot = [&](BoneRole r) { return body.slot[static_cast<int>(r)]; };
+  pose.scales[slot(BoneRole::kBreastbone)] =
       glm::vec3(breathing.breastbone_scale[0], breathing.breastbone_scale[1],
                 breathing.breastbone_scale[2]);
-  slot(BoneRole::kChest).rotation =
+  pose.rotations[slot(BoneRole::kChest)] =
       SmallRotationIn(body.chest_axes, body.chest_axes_identity != 0,
                       noise.chest_rad[0] + breathing.chest_pitch_rad, noise.chest_rad[1],
                       noise.chest_rad[2]);
-  animation::Transform& ls = slot(BoneRole::kLeftShoulder);
-  ls.translation = breathing.shoulder_lift_m * body.shoulder_lift[0];
-  ls.rotation = SmallRotationIn(body.shoulder_axes[0], body.shoulder_axes_identity[0] != 0,
-                                noise.left_shoulder_rad[0], noise.left_shoulder_rad[1],
-                                noise.left_shoulder_rad[2]);
-  animation::Transform& rs = slot(BoneRole::kRightShoulder);
-  rs.translation = breathing.shoulder_lift_m * body.shoulder_lift[1];
-  rs.rotation = SmallRotationIn(body.shoulder_axes[1], body.shoulder_axes_identity[1] != 0,
-                                noise.right_shoulder_rad[0], noise.right_shoulder_rad[1],
-                                noise.right_shoulder_rad[2]);
+  const int16_t ls = slot(BoneRole::kLeftShoulder);
+  pose.translations[ls] = breathing.shoulder_lift_m * body.shoulder_lift[0];
+  pose.rotations[ls] = SmallRotationIn(body.shoulder_axes[0], body.shoulder_axes_identity[0] != 0,
+                                       noise.left_shoulder_rad[0], noise.left_shoulder_rad[1],
+                                       noise.left_shoulder_rad[2]);
+  const int16_t rs = slot(BoneRole::kRightShoulder);
+  pose.translations[rs] = breathing.shoulder_lift_m * body.shoulder_lift[1];
+  pose.rotations[rs] = SmallRotationIn(body.shoulder_axes[1], body.shoulder_axes_identity[1] != 0,
+                                       noise.right_shoulder_rad[0], noise.right_shoulder_rad[1],
+                                       noise.right_shoulder_rad[2]);
   // The neck and head (with their noise) are the gaze stage's: it turns them and scales
   // their noise down while the character tracks a target.
   if (!fingers) return;
@@ -195,16 +193,17 @@ void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& 
   for (int k = 0; k < kCurls; ++k) HalfAngleSinCos(0.5f * curl[k], &sin_half[k], &cos_half[k]);
   for (const BodyBinding::FingerJoint& f : body.fingers) {
     const float s = sin_half[f.curl];
-    offsets[f.slot].rotation = glm::quat(cos_half[f.curl], f.axis.x * s, f.axis.y * s, f.axis.z * s);
+    pose.rotations[f.slot] = glm::quat(cos_half[f.curl], f.axis.x * s, f.axis.y * s, f.axis.z * s);
   }
 }
 
-void RestBodyPose(const BodyBinding& body, bool fingers_only, animation::Transform* offsets) {
-  for (const BodyBinding::FingerJoint& f : body.fingers) offsets[f.slot] = animation::Transform{};
+void RestBodyPose(const BodyBinding& body, bool fingers_only, PoseBuffers& pose) {
+  for (const BodyBinding::FingerJoint& f : body.fingers)
+    pose.SetOffset(static_cast<uint32_t>(f.slot), animation::Transform{});
   if (fingers_only) return;
   for (BoneRole r : {BoneRole::kBreastbone, BoneRole::kChest, BoneRole::kLeftShoulder,
                      BoneRole::kRightShoulder})
-    offsets[body.slot[static_cast<int>(r)]] = animation::Transform{};
+    pose.SetOffset(static_cast<uint32_t>(body.slot[static_cast<int>(r)]), animation::Transform{});
 }
 
 }  // namespace enliven::runtime

@@ -137,7 +137,7 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   const RigEntry& rig = *setup.rig;
   pose.rig = setup.rig;
   pose.weights.assign(rig.rig.morph_names().size() + animation::kMorphChannelCount + 1, 0.0f);
-  pose.offsets.assign(rig.driven_bones.size() + 1, animation::Transform{});
+  pose.AssignBones(rig.driven_bones.size());
 
   uint32_t slot;
   if (!free_slots_.empty()) {
@@ -246,7 +246,7 @@ void CharacterPool::SetLod(uint32_t i, Lod lod) {
   fingers_stale_[i] = 1;  // a tier that writes them again does so at once
   if (lod == Lod::kNoFingers || lod == Lod::kFaceOnly) {
     PoseBuffers& pose = pose_[i];
-    RestBodyPose(pose.rig->body, lod == Lod::kNoFingers, pose.offsets.data());
+    RestBodyPose(pose.rig->body, lod == Lod::kNoFingers, pose);
     TouchPose(i);
   }
   lod_[i] = static_cast<uint8_t>(lod);
@@ -399,8 +399,7 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
     PoseBuffers& pose = pose_[i];
     // The fingers only when the grip moved (or the tier brought them back).
     const bool fingers = lod == Lod::kFull && (grip_due[i - first] || fingers_stale_[i]);
-    ComposeBodyPose(pose.rig->body, breathing_out_[i], grip_out_[i], noise_out_[i], fingers,
-                    pose.offsets.data());
+    ComposeBodyPose(pose.rig->body, breathing_out_[i], grip_out_[i], noise_out_[i], fingers, pose);
     if (fingers) fingers_stale_[i] = 0;
   }
 }
@@ -579,7 +578,7 @@ double ReadChannel(const PoseBuffers& pose, const animation::BreathingOutput& br
     // written to any unbound role.
     static const animation::Transform kRest{};
     if (slot == static_cast<int16_t>(pose.bone_count())) return ReadBoneComponent(kRest, component);
-    const animation::Transform& t = pose.Source(static_cast<uint32_t>(slot));
+    const animation::Transform t = pose.Source(static_cast<uint32_t>(slot));
     return ReadBoneComponent(t, component);
   }
   if (id < kStateChannelBase)  // a channel the rig lacks reads its own slot
@@ -601,8 +600,8 @@ void WriteChannel(PoseBuffers& pose, int32_t id, float value) {
   if (id < kMorphChannelBase) {
     const int32_t role = id / kBoneComponentCount;
     const int16_t slot = rig.body.slot[static_cast<size_t>(role)];
-    WriteBoneComponent(pose.offsets[slot], static_cast<BoneComponent>(id % kBoneComponentCount),
-                       value);
+    WriteBoneComponent(pose, static_cast<uint32_t>(slot),
+                       static_cast<BoneComponent>(id % kBoneComponentCount), value);
   } else if (id < kStateChannelBase) {
     const int32_t slot = rig.face_index[static_cast<size_t>(id - kMorphChannelBase)];
     pose.weights[static_cast<size_t>(slot)] = std::clamp(value, 0.0f, 1.0f);
@@ -620,7 +619,7 @@ void ResetOutputs(PoseBuffers& pose, const animation::ExpressionSet& set) {
                                  c == BoneComponent::kSy || c == BoneComponent::kSz
                              ? 1.0f
                              : 0.0f;
-      WriteBoneComponent(pose.offsets[slot], c, rest);
+      WriteBoneComponent(pose, static_cast<uint32_t>(slot), c, rest);
     } else {
       WriteChannel(pose, id, 0.0f);
     }

@@ -56,23 +56,23 @@ float ReadBoneComponent(const animation::Transform& offset, BoneComponent c) {
   return 0.0f;
 }
 
-void WriteBoneComponent(animation::Transform& offset, BoneComponent c, float value) {
+void WriteBoneComponent(PoseBuffers& pose, uint32_t slot, BoneComponent c, float value) {
   switch (c) {
     case BoneComponent::kRotX:
     case BoneComponent::kRotY:
     case BoneComponent::kRotZ: {
-      glm::vec3 e = glm::eulerAngles(offset.rotation);
+      glm::vec3 e = glm::eulerAngles(pose.rotations[slot]);
       e[static_cast<int>(c) - static_cast<int>(BoneComponent::kRotX)] = value * kDegToRad;
-      offset.rotation = glm::quat(e);
+      pose.rotations[slot] = glm::quat(e);
       return;
     }
-    case BoneComponent::kTx: offset.translation.x = value; return;
-    case BoneComponent::kTy: offset.translation.y = value; return;
-    case BoneComponent::kTz: offset.translation.z = value; return;
-    case BoneComponent::kScale: offset.scale = glm::vec3(value); return;
-    case BoneComponent::kSx: offset.scale.x = value; return;
-    case BoneComponent::kSy: offset.scale.y = value; return;
-    case BoneComponent::kSz: offset.scale.z = value; return;
+    case BoneComponent::kTx: pose.translations[slot].x = value; return;
+    case BoneComponent::kTy: pose.translations[slot].y = value; return;
+    case BoneComponent::kTz: pose.translations[slot].z = value; return;
+    case BoneComponent::kScale: pose.scales[slot] = glm::vec3(value); return;
+    case BoneComponent::kSx: pose.scales[slot].x = value; return;
+    case BoneComponent::kSy: pose.scales[slot].y = value; return;
+    case BoneComponent::kSz: pose.scales[slot].z = value; return;
     case BoneComponent::kCount: return;
   }
 }

@@ -3,7 +3,9 @@
 #include "enliven/runtime/gaze_stage.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -18,6 +20,12 @@ namespace {
 
 constexpr float kPi = 3.14159265358979f;
 constexpr float kHalfPi = 0.5f * kPi;
+
+// A tracker bit for bit at its defaults (+0, not -0: the reset writes +0).
+bool AtRest(const animation::LookAtTracker& t) {
+  return std::bit_cast<uint32_t>(t.yaw) == 0 && std::bit_cast<uint32_t>(t.pitch) == 0 &&
+         std::bit_cast<uint32_t>(t.influence) == 0 && t.side == 0;
+}
 
 bool Positive(float x) { return std::isfinite(x) && x > 0.0f; }
 bool Unit(float x) { return std::isfinite(x) && x >= 0.0f && x <= 1.0f; }
@@ -57,7 +65,7 @@ glm::mat4 ChainParentWorldOf(const GazeInput& in, const GazeBinding& g, const Po
                                 glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
   glm::mat4 pw = in.world * g.parent_model;
   // The parent's own offset (breathing and noise on the chest) turns the chain with it.
-  if (g.parent_driven) pw = pw * glm::mat4_cast(pose.offsets[g.parent_slot].rotation);
+  if (g.parent_driven) pw = pw * glm::mat4_cast(pose.rotations[g.parent_slot]);
   return pw;
 }
 
@@ -100,6 +108,7 @@ GazeStage::GazeStage(const Hooks* h)
       saccade_out_(HookAllocator<animation::SaccadeOutput>(h)),
       tracker_(HookAllocator<animation::LookAtTracker>(h)),
       solution_(HookAllocator<animation::LookAtSolution>(h)),
+      solution_clear_(HookAllocator<uint8_t>(h)),
       gaze_drives_(HookAllocator<animation::GazeDrives>(h)),
       gaze_(HookAllocator<animation::GazeState>(h)),
       gaze_out_(HookAllocator<animation::GazeOutput>(h)),
@@ -118,6 +127,7 @@ void GazeStage::Reserve(uint32_t n) {
   saccade_out_.reserve(n);
   tracker_.reserve(n);
   solution_.reserve(n);
+  solution_clear_.reserve(n);
   gaze_drives_.reserve(n);
   gaze_.reserve(n);
   gaze_out_.reserve(n);
@@ -135,6 +145,7 @@ void GazeStage::Push(uint64_t seed) {
   saccade_out_.push_back(animation::SaccadeOutput{});
   tracker_.push_back(animation::LookAtTracker{});
   solution_.push_back(animation::LookAtSolution{});
+  solution_clear_.push_back(1);
   gaze_drives_.push_back(animation::GazeDrives{});
   gaze_.push_back(animation::GazeState{});
   gaze_out_.push_back(animation::GazeOutput{});
@@ -153,6 +164,7 @@ void GazeStage::SwapRemove(uint32_t i) {
   Remove(saccade_out_, i);
   Remove(tracker_, i);
   Remove(solution_, i);
+  Remove(solution_clear_, i);
   Remove(gaze_drives_, i);
   Remove(gaze_, i);
   Remove(gaze_out_, i);
@@ -204,9 +216,13 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
       left += std::max(draw(f.averting != 0), 0.05f);
     }
   }
-  // 1. Wander: no saccade starts while the character attends to a target.
-  for (uint32_t i = first; i < first + count; ++i)
-    saccade_drives_[i].suppress = input_[i].has_target && !frame_[i].averting ? 1.0f : 0.0f;
+  // 1. Wander: no saccade starts while the character attends to a target. (Written when it
+  //    changes: a line left clean is not written back to memory, and most frames change
+  //    nothing here.)
+  for (uint32_t i = first; i < first + count; ++i) {
+    const float suppress = input_[i].has_target && !frame_[i].averting ? 1.0f : 0.0f;
+    if (saccade_drives_[i].suppress != suppress) saccade_drives_[i].suppress = suppress;
+  }
   animation::SaccadeJob{dt, &s.saccades, Slice(saccade_drives_, first, count),
                         Slice(saccade_, first, count), Slice(saccade_out_, first, count)}
       .Run();
@@ -229,12 +245,17 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
       q.limits = s.reach;
       q.fallback_yaw = tr.yaw;
       solution_[i] = animation::SolveLookAtYawPitch(q);
+      solution_clear_[i] = 0;
       tr.Update(solution_[i], dt, s.tracker);
     } else {
       // Looking away, or nothing to look at: the wander has the gaze. (An aversion keeps
-      // the last solve, so "within limits" still describes the target.)
-      tr = animation::LookAtTracker{};
-      if (!in.has_target) solution_[i] = animation::LookAtSolution{};
+      // the last solve, so "within limits" still describes the target.) Both are reset
+      // once, not rewritten every frame (see step 1).
+      if (!AtRest(tr)) tr = animation::LookAtTracker{};
+      if (!in.has_target && !solution_clear_[i]) {
+        solution_[i] = animation::LookAtSolution{};
+        solution_clear_[i] = 1;
+      }
     }
     const animation::SaccadeOutput& w = saccade_out_[i];
     animation::GazeDrives& d = gaze_drives_[i];
@@ -353,10 +374,10 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
                        b.rotation[j][3][l]);
     };
     // In the joints' order: unbound joints share the scratch slot.
-    pose.offsets[g.slot[kGazeNeck]].rotation = quat(kGazeNeck);
-    pose.offsets[g.slot[kGazeHead]].rotation = quat(kGazeHead);
-    pose.offsets[g.slot[kGazeLeftEye]].rotation = quat(kGazeLeftEye);
-    pose.offsets[g.slot[kGazeRightEye]].rotation = quat(kGazeRightEye);
+    pose.rotations[g.slot[kGazeNeck]] = quat(kGazeNeck);
+    pose.rotations[g.slot[kGazeHead]] = quat(kGazeHead);
+    pose.rotations[g.slot[kGazeLeftEye]] = quat(kGazeLeftEye);
+    pose.rotations[g.slot[kGazeRightEye]] = quat(kGazeRightEye);
     vergence_[i] = b.vergence[l];
     for (int e = 0; e < 2; ++e) {
       f.eye_yaw[e] = b.eye_yaw[e][l];

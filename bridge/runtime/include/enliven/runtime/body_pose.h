@@ -17,6 +17,7 @@
 #include "enliven/animation/grip.h"
 #include "enliven/animation/idle_noise.h"
 #include "enliven/animation/rig.h"
+#include "enliven/runtime/pose_buffers.h"
 
 namespace enliven::runtime {
 
@@ -51,15 +52,16 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
                             const std::vector<int32_t>& driven_bones,
                             const animation::RigFacing& facing);
 
-/// Writes the offsets of the bones the body controllers own. `offsets` has one slot per
-/// driven bone plus the scratch slot that unbound roles write to.
-/// Without `fingers` the finger joints are left as they are (ENL_LOD_NO_FINGERS).
+/// Writes the offsets of the bones the body controllers own into `pose` (whose bones are
+/// the driven bones plus the scratch slot that unbound roles write to): the breastbone's
+/// scale, the shoulders' translation, rotations. Without `fingers` the finger joints are
+/// left as they are (ENL_LOD_NO_FINGERS).
 void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& breathing,
                      const animation::GripOutput& grip, const animation::IdleNoiseOutput& noise,
-                     bool fingers, animation::Transform* offsets);
+                     bool fingers, PoseBuffers& pose);
 
 /// Puts the bones ComposeBodyPose writes back to rest: only the fingers, or all of them
 /// (breastbone, chest, shoulders, fingers). For the levels of detail that stop writing them.
-void RestBodyPose(const BodyBinding& body, bool fingers_only, animation::Transform* offsets);
+void RestBodyPose(const BodyBinding& body, bool fingers_only, PoseBuffers& pose);
 
 }  // namespace enliven::runtime

@@ -9,6 +9,7 @@
 #include "enliven/animation/channels.h"
 #include "enliven/animation/expressions.h"
 #include "enliven/animation/transform.h"
+#include "enliven/runtime/pose_buffers.h"
 
 namespace enliven::runtime {
 
@@ -54,7 +55,8 @@ const animation::ExpressionChannelSpace& ExpressionChannels();
 
 /// Reads one bone component from an offset transform (rest-relative).
 float ReadBoneComponent(const animation::Transform& offset, BoneComponent c);
-/// Writes one bone component into an offset transform.
-void WriteBoneComponent(animation::Transform& offset, BoneComponent c, float value);
+/// Writes one bone component into bone `slot`'s offset (only the part it belongs to: a
+/// rotation component rewrites the rotation alone).
+void WriteBoneComponent(PoseBuffers& pose, uint32_t slot, BoneComponent c, float value);
 
 }  // namespace enliven::runtime

@@ -184,6 +184,7 @@ class GazeStage {
   Vec<animation::SaccadeOutput> saccade_out_;
   Vec<animation::LookAtTracker> tracker_;
   Vec<animation::LookAtSolution> solution_;
+  Vec<uint8_t> solution_clear_;  ///< solution_ holds its default (no target since).
   Vec<animation::GazeDrives> gaze_drives_;
   Vec<animation::GazeState> gaze_;
   Vec<animation::GazeOutput> gaze_out_;
