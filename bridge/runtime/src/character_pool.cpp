@@ -64,7 +64,6 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
       slow_left_(HookAllocator<float>(hooks)),
       slow_span_(HookAllocator<float>(hooks)),
       grip_dt_(HookAllocator<float>(hooks)),
-      noise_from_(HookAllocator<animation::IdleNoiseOutput>(hooks)),
       noise_to_(HookAllocator<animation::IdleNoiseOutput>(hooks)),
       fingers_stale_(HookAllocator<uint8_t>(hooks)),
       drives_stale_(HookAllocator<uint8_t>(hooks)),
@@ -103,7 +102,6 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
   slow_left_.reserve(capacity_);
   slow_span_.reserve(capacity_);
   grip_dt_.reserve(capacity_);
-  noise_from_.reserve(capacity_);
   noise_to_.reserve(capacity_);
   fingers_stale_.reserve(capacity_);
   drives_stale_.reserve(capacity_);
@@ -176,7 +174,6 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   slow_left_.push_back(slow_period_ * static_cast<float>(1 + ((dense >> 4) & 3)) / 4.0f);
   slow_span_.push_back(slow_left_.back());
   grip_dt_.push_back(0.0f);
-  noise_from_.push_back(animation::IdleNoiseOutput{});
   noise_to_.push_back(animation::IdleNoiseOutput{});
   fingers_stale_.push_back(1);
   drives_stale_.push_back(1);
@@ -218,7 +215,6 @@ void CharacterPool::Destroy(uint32_t dense) {
   SwapRemove(slow_left_, dense);
   SwapRemove(slow_span_, dense);
   SwapRemove(grip_dt_, dense);
-  SwapRemove(noise_from_, dense);
   SwapRemove(noise_to_, dense);
   SwapRemove(fingers_stale_, dense);
   SwapRemove(drives_stale_, dense);
@@ -378,20 +374,23 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
         for (uint32_t i = b; i < e; ++i) grip_dt_[i] = 0.0f;
       },
       grip_dt_.data());
-  // The noise one span ahead of now, blended towards from where the last run left it.
+  // The noise one span ahead of now. A run starts from where the last one was headed (the
+  // noise now); in between, each frame moves the noise its share (dt of the seconds that
+  // were left) of the way on: a straight line to the run's value, as a blend from the last
+  // run's, without keeping that one.
   ForEachDueRun(
       first, count, noise_due,
       [&](uint32_t b, uint32_t e) {
-        for (uint32_t i = b; i < e; ++i) noise_from_[i] = noise_to_[i];
+        for (uint32_t i = b; i < e; ++i) noise_out_[i] = noise_to_[i];
         animation::IdleNoiseJob{slow_span_[b], &noise_params_, Slice(noise_drives_, b, e - b),
                                 Slice(noise_, b, e - b), Slice(noise_to_, b, e - b)}
             .Run();
       },
       slow_span_.data());
   for (uint32_t i = first; i < first + count; ++i) {
-    // (A span of 0 is a frame of dt 0 at period 0: the noise is where the run left it.)
-    const float t = slow_span_[i] > 0.0f ? 1.0f - slow_left_[i] / slow_span_[i] : 1.0f;
-    BlendNoise(noise_from_[i], noise_to_[i], t, &noise_out_[i]);
+    // Not due: more than half a frame was left, so the share is below 1 (0 for dt 0).
+    if (noise_due[i - first]) continue;
+    BlendNoise(noise_out_[i], noise_to_[i], dt / (slow_left_[i] + dt), &noise_out_[i]);
   }
   for (uint32_t i = first; i < first + count; ++i) {
     const auto lod = static_cast<Lod>(lod_[i]);

@@ -62,7 +62,7 @@ void ForEachDueRun(uint32_t first, uint32_t count, const uint8_t* due, Fn fn,
   }
 }
 
-/// a + (b - a) * t, field by field.
+/// a + (b - a) * t, field by field (`out` may be `a`).
 inline void BlendNoise(const animation::IdleNoiseOutput& a, const animation::IdleNoiseOutput& b,
                        float t, animation::IdleNoiseOutput* out) {
   constexpr int kFloats = sizeof(animation::IdleNoiseOutput) / sizeof(float);

@@ -209,14 +209,13 @@ class CharacterPool {
   Vec<animation::GripState> grip_;
   Vec<animation::GripOutput> grip_out_;
   Vec<animation::IdleNoiseState> noise_;
-  Vec<animation::IdleNoiseOutput> noise_out_;  ///< This frame's, blended between the two below.
+  Vec<animation::IdleNoiseOutput> noise_out_;  ///< This frame's, on its way to noise_to_.
   // The slow channels' schedule (slow_channels.h).
   float slow_period_;
   Vec<float> slow_left_;   ///< Seconds until the next run of the slow channels.
-  Vec<float> slow_span_;   ///< Seconds from the last run to the next (the noise's blend).
+  Vec<float> slow_span_;   ///< Seconds from the last run to the next (the noise's step).
   Vec<float> grip_dt_;     ///< Seconds since the grip last ran.
-  Vec<animation::IdleNoiseOutput> noise_from_;  ///< The noise at the last run...
-  Vec<animation::IdleNoiseOutput> noise_to_;    ///< ... and one span after it.
+  Vec<animation::IdleNoiseOutput> noise_to_;  ///< The noise one span after the last run.
   Vec<uint8_t> fingers_stale_;  ///< Write the fingers at the next full frame.
   /// An input of the drives was handed out for writing (Marked): recompute them.
   Vec<uint8_t> drives_stale_;
