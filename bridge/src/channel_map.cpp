@@ -51,31 +51,38 @@ void PoseGatherJob::Run() const {
     if (slot == ChannelMap::kUntouched) continue;
     // The same transforms as enl_character_get_bone_poses, bit for bit: OFFSET is the
     // pose's offset, LOCAL is ApplyOffset(rest, offset); a rest bone has the identity offset,
-    // so its LOCAL is its rest.
-    animation::Transform t;
-    if (slot >= 0)
-      t = local ? animation::ApplyOffset(map->rest[j], pose->offset(static_cast<uint32_t>(slot)))
-                : pose->offset(static_cast<uint32_t>(slot));
-    else if (local)
-      t = map->rest[j];
+    // so its LOCAL is its rest. ApplyOffset works part by part, so each part asked for is
+    // read alone (the pose keeps its parts apart: reading a part not asked for would pull
+    // in its cache lines for nothing).
+    const auto s = static_cast<uint32_t>(slot);
+    const animation::Transform identity;
+    const animation::Transform& rest = map->rest[j];
     if (rotations) {
+      const glm::quat q = slot >= 0 ? (local ? glm::normalize(rest.rotation * pose->rotations[s])
+                                             : pose->rotations[s])
+                                    : (local ? rest.rotation : identity.rotation);
       float* r = rotations + 4 * static_cast<size_t>(j);
-      r[0] = t.rotation.x;
-      r[1] = t.rotation.y;
-      r[2] = t.rotation.z;
-      r[3] = t.rotation.w;
+      r[0] = q.x;
+      r[1] = q.y;
+      r[2] = q.z;
+      r[3] = q.w;
     }
     if (translations) {
+      const glm::vec3 t = slot >= 0 ? (local ? rest.translation + pose->translations[s]
+                                             : pose->translations[s])
+                                    : (local ? rest.translation : identity.translation);
       float* p = translations + 3 * static_cast<size_t>(j);
-      p[0] = t.translation.x;
-      p[1] = t.translation.y;
-      p[2] = t.translation.z;
+      p[0] = t.x;
+      p[1] = t.y;
+      p[2] = t.z;
     }
     if (scales) {
-      float* s = scales + 3 * static_cast<size_t>(j);
-      s[0] = t.scale.x;
-      s[1] = t.scale.y;
-      s[2] = t.scale.z;
+      const glm::vec3 c = slot >= 0 ? (local ? rest.scale * pose->scales[s] : pose->scales[s])
+                                    : (local ? rest.scale : identity.scale);
+      float* p = scales + 3 * static_cast<size_t>(j);
+      p[0] = c.x;
+      p[1] = c.y;
+      p[2] = c.z;
     }
   }
 }
