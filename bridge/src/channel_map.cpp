@@ -46,6 +46,7 @@ void PoseGatherJob::Run() const {
       if (index[j] >= 0) weights[j] = from[index[j]];
   }
   if (!rotations && !translations && !scales) return;
+  const animation::Transform identity;  // a rest bone's offset
   for (uint32_t j = 0, n = map->bone_count(); j < n; ++j) {
     const int32_t slot = map->bones[j];
     if (slot == ChannelMap::kUntouched) continue;
@@ -55,7 +56,6 @@ void PoseGatherJob::Run() const {
     // read alone (the pose keeps its parts apart: reading a part not asked for would pull
     // in its cache lines for nothing).
     const auto s = static_cast<uint32_t>(slot);
-    const animation::Transform identity;
     const animation::Transform& rest = map->rest[j];
     if (rotations) {
       const glm::quat q = slot >= 0 ? (local ? glm::normalize(rest.rotation * pose->rotations[s])

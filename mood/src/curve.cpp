@@ -171,12 +171,18 @@ float Curve::Evaluate(float x) const {
 
 void Curve::Evaluate4(const float* x, float* y) const {
 #if defined(__SSE2__)
-  if (key_count_ > 4) {
-#endif
-    for (int k = 0; k < 4; ++k) y[k] = Evaluate(x[k]);
+  // Longer curves one x at a time: the vector path's selects grow with the keys (it would
+  // give the same bits at any count).
+  if (key_count_ <= 4) {
+    Evaluate4Lanes(x, y);
     return;
-#if defined(__SSE2__)
   }
+#endif
+  for (int k = 0; k < 4; ++k) y[k] = Evaluate(x[k]);
+}
+
+#if defined(__SSE2__)
+void Curve::Evaluate4Lanes(const float* x, float* y) const {
   // Evaluate's steps in the same order on four lanes, with the same bits, NaN and signed
   // zeros included: its a > b ? a : b is maxps(a, b) and a < b ? a : b minps(a, b) (each
   // returns its second operand when the compare fails), other ternaries are selects.
@@ -218,7 +224,7 @@ void Curve::Evaluate4(const float* x, float* y) const {
   const __m128 out_hi = _mm_set1_ps(output_max_);
   v = _mm_min_ps(_mm_max_ps(v, out_lo), out_hi);
   _mm_storeu_ps(y, v);
-#endif
 }
+#endif
 
 }  // namespace enliven::mood

@@ -91,6 +91,7 @@ class Curve {
   float output_max() const { return output_max_; }
 
  private:
+  void Evaluate4Lanes(const float* x, float* y) const;  // SSE2, key_count_ <= 4
   // knot_[i] is key i's x, padded with +inf so that counting knots <= x over the whole
   // array finds the segment. Segment key_count_ - 1 is the flat one at the last key.
   alignas(64) float knot_[kMaxCurveKeys];
