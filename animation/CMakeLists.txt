@@ -15,3 +15,9 @@ target_link_libraries(enliven_animation
   PRIVATE enliven_warnings enliven_codegen TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json muparser::muparser
           meshoptimizer::meshoptimizer)
 target_compile_definitions(enliven_animation PUBLIC GLM_ENABLE_EXPERIMENTAL)
+# The breathing job writes a run's pose on SSE2 lanes, and BreathingWaveform (one phase in
+# plain float) must give the same bits: no fused multiply-adds in either, whatever -m flags
+# a build adds (as mood/CMakeLists.txt does for the profile).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(src/breathing.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+endif()

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+
+#include "enliven/animation/simd_lanes.h"
 
 namespace enliven::animation {
 namespace {
@@ -48,6 +51,97 @@ float HalfCosineRise(float x) {
 float Waveform(float phase, float inv_ti, float inv_te) {
   const float u = std::clamp(phase, 0.0f, 1.0f);
   return HalfCosineRise(std::min(u * inv_ti, (1.0f - u) * inv_te));
+}
+
+// The same two functions on lanes across characters (simd_lanes.h): the same float
+// operations in the same order, so every lane gives the scalar bits. std::min(x, y) is
+// "y < x ? y : x", which Select spells out.
+template <class L>
+L MinOf(L x, L y) {
+  return Select(y < x, y, x);
+}
+
+template <class L>
+L HalfCosineRiseLanes(L x) {
+  const L one = L::Set(1.0f);
+  const L y = MinOf(x, one - x);
+  const L a = L::Set(0.5f * kPi) * y;
+  const L a2 = a * a;
+  const L s =
+      a * (one - a2 * (L::Set(1.0f / 6.0f) -
+                       a2 * (L::Set(1.0f / 120.0f) -
+                             a2 * (L::Set(1.0f / 5040.0f) - a2 * L::Set(1.0f / 362880.0f)))));
+  const L s2 = s * s;
+  return Select(x > L::Set(0.5f), one - s2, s2);
+}
+
+template <class L>
+L WaveformLanes(L phase, L inv_ti, L inv_te) {
+  const L u = Clamp(phase, L::Set(0.0f), L::Set(1.0f));
+  return HalfCosineRiseLanes(MinOf(u * inv_ti, (L::Set(1.0f) - u) * inv_te));
+}
+
+// What the pose takes of one breath at a time, for a run of characters: their phases in
+// the breath (float), depth x this breath's volume, and effective rates.
+struct BreathColumns {
+  static constexpr int kMax = 64;
+  float phase[kMax];
+  float amplitude[kMax];
+  float rate[kMax];
+};
+
+static_assert(sizeof(BreathingOutput) == 8 * sizeof(float));
+
+// Lane l of the eight columns is output l's eight floats (for the first `count` lanes).
+inline void StoreRows(const simd::F1 (&col)[8], int count, BreathingOutput* out) {
+  if (count < 1) return;
+  float row[8];
+  for (int f = 0; f < 8; ++f) row[f] = col[f].v;
+  std::memcpy(out, row, sizeof(row));
+}
+#if defined(__SSE2__)
+// Two 4x4 transposes: the first four fields and the last four of four outputs.
+inline void StoreRows(const simd::F4 (&col)[8], int count, BreathingOutput* out) {
+  __m128 lo[4] = {col[0].v, col[1].v, col[2].v, col[3].v};
+  __m128 hi[4] = {col[4].v, col[5].v, col[6].v, col[7].v};
+  _MM_TRANSPOSE4_PS(lo[0], lo[1], lo[2], lo[3]);
+  _MM_TRANSPOSE4_PS(hi[0], hi[1], hi[2], hi[3]);
+  for (int l = 0; l < count; ++l) {
+    auto* f = reinterpret_cast<float*>(&out[l]);
+    _mm_storeu_ps(f, lo[l]);
+    _mm_storeu_ps(f + 4, hi[l]);
+  }
+}
+#endif
+
+// The outputs of characters [0, n) of `c` (n <= kMax), W at a time. The columns are padded
+// to whole vectors by the caller, so every character takes the same instructions (its bits
+// do not depend on where it falls in a run).
+template <class L>
+void WriteOutputs(const BreathColumns& c, int n, const BreathingParams& p, float inv_ti,
+                  float inv_te, BreathingOutput* out) {
+  constexpr int W = L::kWidth;
+  const L one = L::Set(1.0f);
+  const L gain[3] = {L::Set(p.breastbone_scale_gain[0]), L::Set(p.breastbone_scale_gain[1]),
+                     L::Set(p.breastbone_scale_gain[2])};
+  const L pitch = L::Set(-p.chest_extension_rad);
+  const L lift = L::Set(p.shoulder_lift_m);
+  const L vti = L::Set(inv_ti), vte = L::Set(inv_te);
+  for (int k = 0; k < n; k += W) {
+    const L phase = L::Load(c.phase + k);
+    const L lung = WaveformLanes(phase, vti, vte);
+    const L a = L::Load(c.amplitude + k) * lung;
+    // BreathingOutput's eight floats, in its order, one column each.
+    const L col[8] = {one + gain[0] * a,
+                      one + gain[1] * a,
+                      one + gain[2] * a,
+                      pitch * a,
+                      lift * a,
+                      phase,
+                      L::Load(c.rate + k),
+                      lung};
+    StoreRows(col, std::min(W, n - k), out + k);
+  }
 }
 
 // Draws the breath that starts now, at `rate_per_min`.
@@ -122,38 +216,50 @@ bool BreathingJob::Run() const {
   const float ti = std::clamp(p.inspiratory_fraction, 0.2f, 0.8f);
   const float inv_ti = 1.0f / ti;
   const float inv_te = 1.0f / (1.0f - ti);
-  for (size_t i = 0; i < states.size(); ++i) {
-    BreathingState& s = states[i];
-    const BreathingDrives& d = drives[i];
-    const float rate = ClampFinite(d.rate_per_min, kMinRate, kMaxRate, 13.2f);
-    const float depth = ClampFinite(d.depth, 0.0f, kMaxDepth, 1.0f);
-    s.depth = s.depth < 0.0f ? depth : s.depth + (depth - s.depth) * depth_alpha;
+  // Runs of up to 64: the breath's clock and draws one character at a time (doubles, and
+  // a branch taken once a breath), then the pose of the whole run on lanes.
+#if defined(__SSE2__)
+  using Lanes = simd::F4;
+#else
+  using Lanes = simd::F1;
+#endif
+  BreathColumns c;
+  for (size_t first = 0; first < states.size(); first += BreathColumns::kMax) {
+    const int n = static_cast<int>(std::min<size_t>(BreathColumns::kMax, states.size() - first));
+    for (int k = 0; k < n; ++k) {
+      BreathingState& s = states[first + k];
+      const BreathingDrives& d = drives[first + k];
+      const float rate = ClampFinite(d.rate_per_min, kMinRate, kMaxRate, 13.2f);
+      const float depth = ClampFinite(d.depth, 0.0f, kMaxDepth, 1.0f);
+      s.depth = s.depth < 0.0f ? depth : s.depth + (depth - s.depth) * depth_alpha;
 
-    // The rate scales the phase velocity, never the phase: a new rate changes how fast
-    // the chest moves from here on, so it cannot jump.
-    s.phase += double{step} * (double{rate} / 60.0) / double{s.period_scale};
-    // A step is at most 0.1 s and a breath at least 0.75 s, so this runs at most once;
-    // the bound only keeps a corrupt state from spinning.
-    for (int k = 0; k < 4 && s.phase >= 1.0; ++k) {
-      // The part of the step past the end of the breath runs at the new breath's speed.
-      const double over = (s.phase - 1.0) * double{s.period_scale};
-      DrawBreath(s, p, rate);
-      s.phase = over / double{s.period_scale};
+      // The rate scales the phase velocity, never the phase: a new rate changes how fast
+      // the chest moves from here on, so it cannot jump.
+      s.phase += double{step} * (double{rate} / 60.0) / double{s.period_scale};
+      // A step is at most 0.1 s and a breath at least 0.75 s, so this runs at most once;
+      // the bound only keeps a corrupt state from spinning.
+      for (int r = 0; r < 4 && s.phase >= 1.0; ++r) {
+        // The part of the step past the end of the breath runs at the new breath's speed.
+        const double over = (s.phase - 1.0) * double{s.period_scale};
+        DrawBreath(s, p, rate);
+        s.phase = over / double{s.period_scale};
+      }
+      if (!(s.phase >= 0.0 && s.phase < 1.0)) s.phase = 0.0;
+      s.rate_per_min = rate / s.period_scale;
+
+      // Rounding to float may not reach 1 (0.99999994f is the largest float below 1).
+      c.phase[k] = std::min(static_cast<float>(s.phase), 0.99999994f);
+      c.amplitude[k] = s.depth * s.depth_scale;
+      c.rate[k] = s.rate_per_min;
     }
-    if (!(s.phase >= 0.0 && s.phase < 1.0)) s.phase = 0.0;
-    s.rate_per_min = rate / s.period_scale;
-
-    // Rounding to float may not reach 1 (0.99999994f is the largest float below 1).
-    const float phase = std::min(static_cast<float>(s.phase), 0.99999994f);
-    const float lung = Waveform(phase, inv_ti, inv_te);
-    const float a = s.depth * s.depth_scale * lung;
-    BreathingOutput& o = outputs[i];
-    for (int k = 0; k < 3; ++k) o.breastbone_scale[k] = 1.0f + p.breastbone_scale_gain[k] * a;
-    o.chest_pitch_rad = -p.chest_extension_rad * a;
-    o.shoulder_lift_m = p.shoulder_lift_m * a;
-    o.phase = phase;
-    o.rate_per_min = s.rate_per_min;
-    o.lung = lung;
+    // The padding lanes repeat the run's last character; their results are dropped.
+    const int padded = (n + Lanes::kWidth - 1) / Lanes::kWidth * Lanes::kWidth;
+    for (int k = n; k < padded; ++k) {
+      c.phase[k] = c.phase[n - 1];
+      c.amplitude[k] = c.amplitude[n - 1];
+      c.rate[k] = c.rate[n - 1];
+    }
+    WriteOutputs<Lanes>(c, n, p, inv_ti, inv_te, outputs.data() + first);
   }
   return true;
 }

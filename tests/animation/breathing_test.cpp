@@ -338,5 +338,45 @@ TEST(BreathingJob, LongFrameAdvancesByTheMaxStepOnly) {
   EXPECT_EQ(a.out[0].phase, b.out[0].phase);
 }
 
+// The job computes a run's pose on lanes across characters; each output must be the
+// scalar pose of its own state (BreathingWaveform and breathing.h's formulas), bit for bit,
+// whatever its place in the run: crowds of 1 to 70 (past one 64-character run), with
+// every kind of drive, including ones the job must clamp or replace.
+TEST(BreathingJob, ACrowdGivesEachCharacterItsOwnPoseBitForBit) {
+  const float drives[][2] = {
+      {13.2f, 1.0f},         {40.0f, 3.0f},
+      {4.0f, 0.0f},          {1e9f, -1.0f},
+      {-5.0f, 2.5f},         {20.0f, 0.4f},
+      {std::nanf(""), 1.0f}, {15.0f, std::numeric_limits<float>::infinity()}};
+  for (size_t n : {1u, 3u, 4u, 5u, 13u, 64u, 70u}) {
+    Sim sim(n, 40 + n);
+    for (size_t i = 0; i < n; ++i) {
+      sim.drives[i].rate_per_min = drives[i % 8][0];
+      sim.drives[i].depth = drives[(i / 8 + i) % 8][1];
+    }
+    for (int f = 0; f < 400; ++f) {
+      ASSERT_TRUE(sim.Job(f % 7 == 0 ? 0.05f : 1.0f / 60.0f).Run());
+      for (size_t i = 0; i < n; ++i) {
+        const BreathingState& s = sim.states[i];
+        const BreathingOutput& o = sim.out[i];
+        const float phase = std::min(static_cast<float>(s.phase), 0.99999994f);
+        const float lung = BreathingWaveform(phase, sim.params.inspiratory_fraction);
+        const float a = s.depth * s.depth_scale * lung;
+        BreathingOutput want;
+        for (int k = 0; k < 3; ++k)
+          want.breastbone_scale[k] = 1.0f + sim.params.breastbone_scale_gain[k] * a;
+        want.chest_pitch_rad = -sim.params.chest_extension_rad * a;
+        want.shoulder_lift_m = sim.params.shoulder_lift_m * a;
+        want.phase = phase;
+        want.rate_per_min = s.rate_per_min;
+        want.lung = lung;
+        ASSERT_EQ(std::memcmp(&o, &want, sizeof(o)), 0)
+            << "crowd of " << n << ", character " << i << ", frame " << f << ": lung " << o.lung
+            << " vs " << want.lung << ", phase " << o.phase << " vs " << want.phase;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace enliven::animation
