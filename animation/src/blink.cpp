@@ -4,11 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace enliven::animation {
 namespace {
 
-// Saturate so that idle timers stay finite and keep their precision.
+// Ages past this are "long ago" (a float of the age must stay finite and exact enough).
 constexpr double kIdle = 1e6;
 
 float Clamp01(float x) { return std::min(std::max(x, 0.0f), 1.0f); }
@@ -59,6 +60,25 @@ double BlinkDuration(const BlinkState& s) {
   return s.close_s + s.hold_s + s.reopen_s + std::max(s.offset_s[0], s.offset_s[1]);
 }
 
+double PerSecond(float rate_per_min) { return rate_per_min * (1.0 / 60.0); }
+
+// Schedules the next spontaneous onset: `until_next` mean intervals after `at`, at
+// `rate_per_min` (never, at rate 0, until a rate comes back).
+void ScheduleFrom(BlinkState& s, double at, float rate_per_min) {
+  s.rate_per_min = rate_per_min;
+  const double rate = PerSecond(rate_per_min);
+  s.next_at = s.until_next <= 0.0 ? at
+              : rate > 0.0        ? at + s.until_next / rate
+                                  : std::numeric_limits<double>::infinity();
+}
+
+// A new rate at `at`: what is left of the wait, counted at the old rate, runs at the new
+// one from here on (as a countdown of mean intervals would; a rate of 0 stops it).
+void Reschedule(BlinkState& s, double at, float rate_per_min) {
+  if (s.rate_per_min > 0.0f) s.until_next = (s.next_at - at) * PerSecond(s.rate_per_min);
+  ScheduleFrom(s, at, rate_per_min);
+}
+
 // A wink is a deliberate closure: it takes the mean close and reopen times rather than
 // drawing them, so that the same request always looks the same.
 float WinkCloseSeconds(const BlinkParams& p) { return 0.5f * (p.close_min_s + p.close_max_s); }
@@ -89,7 +109,7 @@ void RequestWink(BlinkState& s, const BlinkParams& p, Eye eye, float hold_s) {
   const float close_s = WinkCloseSeconds(p);
   const float reopen_s = WinkReopenSeconds(p);
   const float hold = std::max(hold_s, 0.0f);
-  const float t = static_cast<float>(std::min(s.wink_t[e], kIdle));
+  const float t = static_cast<float>(std::min(s.clock - s.wink_started[e], kIdle));
   if (t <= close_s + s.wink_hold_s[e]) {
     // Still closing or closed: keep going, and hold for `hold` from now.
     s.wink_hold_s[e] = std::max(t, close_s) - close_s + hold;
@@ -97,7 +117,7 @@ void RequestWink(BlinkState& s, const BlinkParams& p, Eye eye, float hold_s) {
   }
   // Reopening (or open): restart at the point of the close curve with the same closure.
   const float current = BlinkCurve(t, close_s, s.wink_hold_s[e], reopen_s);
-  s.wink_t[e] = InverseCloseShape(current) * close_s;
+  s.wink_started[e] = s.clock - double{InverseCloseShape(current) * close_s};
   s.wink_hold_s[e] = hold;
 }
 
@@ -116,36 +136,49 @@ bool BlinkJob::Run() const {
   for (size_t i = 0; i < states.size(); ++i) {
     BlinkState& s = states[i];
     const BlinkDrives& d = drives[i];
-    const double rate = std::clamp(d.rate_per_min, 0.0f, 60.0f) * (1.0 / 60.0);  // per second
-    s.t = std::min(s.t + step, kIdle);
-    s.wink_t[0] = std::min(s.wink_t[0] + step, kIdle);
-    s.wink_t[1] = std::min(s.wink_t[1] + step, kIdle);
-    s.until_next -= step * rate;
-    const bool idle = s.t >= BlinkDuration(s);
-    if (idle && (s.until_next <= 0.0 || s.pending)) {
+    // A NaN rate blinks at rate 0 while it lasts (it must not poison the schedule).
+    const float rate_per_min =
+        std::isnan(d.rate_per_min) ? 0.0f : std::clamp(d.rate_per_min, 0.0f, 60.0f);
+    // The rate of this frame holds over its whole step, as the drives do for every job.
+    if (rate_per_min != s.rate_per_min) Reschedule(s, s.clock, rate_per_min);
+    s.clock += step;
+    bool idle = s.clock - s.started >= BlinkDuration(s);
+    const bool due = s.clock >= s.next_at;
+    if (idle && (due || s.pending)) {
+      idle = false;
       // Start the blink where it really began inside this step, so that onsets (and so
       // the interval statistics) do not depend on the frame rate.
-      const bool spontaneous = s.until_next <= 0.0;
+      const double rate = PerSecond(rate_per_min);
+      const bool spontaneous = due;
       const double late =
-          spontaneous && rate > 0.0 ? std::min(-s.until_next / rate, double{step}) : 0.0;
+          spontaneous && rate > 0.0 ? std::min(s.clock - s.next_at, double{step}) : 0.0;
       const float long_share =
           spontaneous && rate > 0.0
               ? std::clamp(d.long_closure_per_min / std::max(d.rate_per_min, 1e-6f), 0.0f, 1.0f)
               : 0.0f;
       DrawBlink(s, p, std::clamp(d.reopen_scale, 0.5f, 4.0f), !spontaneous, long_share);
-      s.t = late;
+      s.started = s.clock - late;
       s.pending = 0;
       // Intervals run start to start (as Garcia 2011 measured them), from any blink: a
-      // requested blink also resets the wait, and the part of the step after the onset
-      // already counts against the new wait.
-      s.until_next = s.rng.LogNormalMeanCv(1.0f, p.interval_cv) - late * rate;
+      // requested blink also resets the wait, which runs from the onset.
+      s.until_next = s.rng.LogNormalMeanCv(1.0f, p.interval_cv);
+      ScheduleFrom(s, s.started, rate_per_min);
     }
+    // Between blinks and winks (most frames), the lids are open: nothing to evaluate.
+    const double wink_t[2] = {s.clock - s.wink_started[0], s.clock - s.wink_started[1]};
+    if (idle && wink_t[0] >= wink_close_s + s.wink_hold_s[0] + wink_reopen_s &&
+        wink_t[1] >= wink_close_s + s.wink_hold_s[1] + wink_reopen_s) {
+      out_left[i] = 0.0f;
+      out_right[i] = 0.0f;
+      continue;
+    }
+    const double t = s.clock - s.started;
     float w[2];
     for (int e = 0; e < 2; ++e) {
-      const auto tb = static_cast<float>(s.t - s.offset_s[e]);
+      const auto tb = static_cast<float>(t - s.offset_s[e]);
       const float blink = s.amplitude * Curve(tb, s.close_s, s.hold_s, s.reopen_s);
-      const float wink =
-          Curve(static_cast<float>(s.wink_t[e]), wink_close_s, s.wink_hold_s[e], wink_reopen_s);
+      const float wink = Curve(static_cast<float>(std::min(wink_t[e], kIdle)), wink_close_s,
+                               s.wink_hold_s[e], wink_reopen_s);
       w[e] = Clamp01(std::max(blink, wink));
     }
     out_left[i] = w[0];

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "enliven/animation/random.h"
 #include "enliven/animation/blink_metrics.h"
+#include "enliven/animation/random.h"
 #include "support/character_fixture.h"
 
 namespace enliven::test {
@@ -192,6 +192,33 @@ TEST(Blink, RateIsADrive) {
   EXPECT_LE(DetectBlinks(none.time, none.left).size(), 1u);  // one may be under way
 }
 
+// A blink is scheduled at the rate in force; a new rate reschedules it, keeping the part
+// of the wait already counted. A rate that changes every 1.5 s, shorter than most waits,
+// must still give the mean of its rates (a schedule that restarted or dropped the counted
+// wait at each change would give far fewer blinks, one that counted it twice more).
+TEST(Blink, ARateThatKeepsChangingGivesItsMeanRate) {
+  CharacterFixture f;
+  const enl_character c = CreateStill(f, 31);
+  const int left = f.MorphIndex(c, "eyeBlinkLeft");
+  EyeTrace trace;
+  std::vector<float> w = f.Weights(c);
+  double t = 0.0;
+  for (int frame = 0; frame < 40 * 60 * 60; ++frame) {
+    if (frame % 90 == 0) {
+      const float rate = (frame / 90) % 2 == 0 ? 8.0f : 32.0f;
+      ASSERT_EQ(enl_character_set_blink_rate(f.context(), c, rate), ENL_OK);
+    }
+    ASSERT_EQ(enl_character_update(f.context(), c, 1.0f / 60.0f), ENL_OK);
+    ASSERT_EQ(enl_character_get_time(f.context(), c, &t), ENL_OK);
+    enl_character_get_morph_weights(f.context(), c, w.data(), static_cast<uint32_t>(w.size()));
+    trace.time.push_back(t);
+    trace.left.push_back(w[left]);
+    trace.right.push_back(w[left]);
+  }
+  const double per_min = static_cast<double>(DetectBlinks(trace.time, trace.left).size()) / 40.0;
+  EXPECT_NEAR(per_min, 20.0, 2.0);
+}
+
 TEST(Blink, SpeakingBlinksMoreThanIdle) {
   CharacterFixture f;
   const enl_character idle = CreateStill(f, 21);
@@ -262,7 +289,7 @@ TEST(Blink, LongHitchNeitherPopsNorSticks) {
     enl_character_update(f.context(), c, 1.0f / 240.0f);
     before = f.Weights(c)[li];
   }
-  ASSERT_GT(before, 0.4f);  // mid-close
+  ASSERT_GT(before, 0.4f);                                        // mid-close
   ASSERT_EQ(enl_character_update(f.context(), c, 5.0f), ENL_OK);  // a 5 s hitch
   const float after = f.Weights(c)[li];
   EXPECT_FALSE(std::isnan(after));
