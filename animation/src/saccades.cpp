@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace enliven::animation {
 namespace {
@@ -119,7 +120,6 @@ void StartSaccade(SaccadeState& s, const SaccadeParams& p, float amplitude_scale
   s.duration_s = SaccadeDuration(p, s.amplitude);
   s.look_away = look_away ? 1 : 0;
   s.in_saccade = 1;
-  s.t = 0.0;
   s.saccade_count += 1;
 }
 
@@ -128,6 +128,23 @@ double DrawFixation(Random& rng, const SaccadeParams& p, double mean_s) {
   const double draw = rng.LogNormalMeanCv(1.0f, cv);
   const double min_units = std::max(p.min_fixation_s, 0.01f) / mean_s;
   return std::max(draw, min_units);
+}
+
+constexpr double kNever = std::numeric_limits<double>::infinity();
+
+// The next onset of a fixation that is left `until_next` mean fixations after `at`.
+double OnsetAfter(const SaccadeState& s, double at, double mean_fixation_s) {
+  return mean_fixation_s > 0.0 ? at + std::max(s.until_next, 0.0) * mean_fixation_s : kNever;
+}
+
+// A new mean fixation (a new rate; 0: the clock stops) from the state's clock on: what is
+// left of a fixation under way, counted at the old mean, runs at the new one.
+void Reschedule(SaccadeState& s, double mean_fixation_s) {
+  if (!s.in_saccade) {
+    if (s.mean_fixation_s > 0.0) s.until_next = (s.next_at - s.clock) / s.mean_fixation_s;
+    s.next_at = OnsetAfter(s, s.clock, mean_fixation_s);
+  }
+  s.mean_fixation_s = mean_fixation_s;
 }
 
 }  // namespace
@@ -174,42 +191,38 @@ bool SaccadeJob::Run() const {
     const double rate = ClampFinite(d.saccades_per_min, 0.0f, 240.0f, 60.0f) / 60.0;
     const float scale = ClampFinite(d.amplitude_scale, 0.0f, 2.0f, 1.0f);
     const bool suppress = ClampFinite(d.suppress, 0.0f, 1.0f, 0.0f) >= 0.5f;
-    const double mean_fix_s = rate > 0.0 ? std::max(1.0 / rate - mean_saccade_s,
-                                                    double{std::max(p.min_fixation_s, 0.01f)})
-                                         : 0.0;
-    double remaining = step;
-    for (int e = 0; e < kMaxEventsPerStep && remaining > 0.0; ++e) {
+    // The fixation clock stops (mean 0) while suppressed or at rate 0.
+    const double mean_fix =
+        suppress || !(rate > 0.0)
+            ? 0.0
+            : std::max(1.0 / rate - mean_saccade_s, double{std::max(p.min_fixation_s, 0.01f)});
+    if (mean_fix != s.mean_fixation_s) Reschedule(s, mean_fix);
+    // The events inside this step, in order: the saccade in flight ends, the fixation
+    // after it runs out, the next saccade starts (and may end too, in a long step).
+    const double end = s.clock + step;
+    for (int e = 0; e < kMaxEventsPerStep && step > 0.0; ++e) {
       if (s.in_saccade) {
-        const double left = double{s.duration_s} - s.t;
-        if (remaining < left) {
-          s.t += remaining;
-          remaining = 0.0;
-          break;
-        }
-        remaining -= std::max(left, 0.0);
-        s.t = s.duration_s;
+        const double done = s.started + double{s.duration_s};
+        if (end < done) break;
         s.in_saccade = 0;
         s.from_yaw = s.to_yaw;
         s.from_pitch = s.to_pitch;
+        s.next_at = OnsetAfter(s, done, mean_fix);
         continue;
       }
-      // Fixating. The clock stops while suppressed or at rate 0.
-      if (suppress || rate <= 0.0) break;
-      const double wait_s = std::max(s.until_next, 0.0) * mean_fix_s;
-      if (wait_s > remaining) {
-        s.until_next -= remaining / mean_fix_s;
-        remaining = 0.0;
-        break;
-      }
-      // The onset falls inside this step, `wait_s` in: the rest of the step runs the
-      // saccade, so onsets (and the statistics) do not depend on the frame rate.
-      remaining -= wait_s;
+      if (!(s.next_at <= end)) break;  // (never while the clock stops)
+      // The onset falls inside this step: the rest of the step runs the saccade, so onsets
+      // (and the statistics) do not depend on the frame rate.
+      s.started = s.next_at;
+      s.next_at = kNever;
       StartSaccade(s, p, scale);
-      s.until_next = DrawFixation(s.rng, p, mean_fix_s);
+      s.until_next = DrawFixation(s.rng, p, mean_fix);
     }
+    s.clock = end;
     SaccadeOutput& o = outputs[i];
     if (s.in_saccade) {
-      const float u = std::clamp(static_cast<float>(s.t / s.duration_s), 0.0f, 1.0f);
+      const float u =
+          std::clamp(static_cast<float>((s.clock - s.started) / s.duration_s), 0.0f, 1.0f);
       const float k = MinJerk(u);
       o.yaw_rad = s.from_yaw + (s.to_yaw - s.from_yaw) * k;
       o.pitch_rad = s.from_pitch + (s.to_pitch - s.from_pitch) * k;

@@ -364,6 +364,38 @@ TEST(SaccadeStats, RateFollowsTheDrive) {
   EXPECT_EQ(Record(p, off, 60.0f, 60.0).saccades.size(), 0u);
 }
 
+// A saccade is scheduled at the rate in force; a new rate reschedules it, keeping the part
+// of the fixation already counted. A rate switched between 30 and 90/min every 0.7 s
+// (shorter than most fixations at 30/min) must give the onset rate of its two mean
+// fixations: fixations use up one mean fixation each at 1/f1 or 1/f2 per second, half
+// the time each, while the eyes are not in a saccade. (A schedule that restarted the
+// fixation at each change would give far fewer saccades.)
+TEST(SaccadeStats, ARateThatKeepsChangingGivesTheRateOfItsMeanFixations) {
+  const SaccadeParams p = NoLookAways();
+  constexpr int kCharacters = 4;
+  std::vector<SaccadeDrives> drives(kCharacters);
+  std::vector<SaccadeState> states;
+  for (uint64_t c = 0; c < kCharacters; ++c) states.push_back(MakeSaccadeState(70 + c, p));
+  std::vector<SaccadeOutput> out(kCharacters);
+  const float rates[2] = {30.0f, 90.0f};
+  const double minutes = 40.0;
+  const int frames = static_cast<int>(minutes * 60.0 * 60.0);
+  for (int f = 0; f < frames; ++f) {
+    for (SaccadeDrives& d : drives) d.saccades_per_min = rates[(f / 42) % 2];
+    ASSERT_TRUE((SaccadeJob{1.0f / 60.0f, &p, drives, states, out}).Run());
+  }
+  double onsets = 0.0;
+  for (const SaccadeOutput& o : out) onsets += o.saccade_count;
+  const double per_min = onsets / kCharacters / minutes;
+  const double saccade_s = SaccadeDuration(p, SaccadeMeanAmplitude(p));
+  double used_per_s = 0.0;  // mean fixations used up per second of fixating
+  for (float r : rates)
+    used_per_s += 0.5 / std::max(60.0 / r - saccade_s, double{p.min_fixation_s});
+  const double want = 60.0 * used_per_s / (1.0 + used_per_s * saccade_s);
+  std::printf("switching rate: measured %.1f/min, model %.1f/min\n", per_min, want);
+  EXPECT_NEAR(per_min, want, 0.07 * want);
+}
+
 TEST(SaccadeStats, AmplitudeScaleScalesAmplitudes) {
   const SaccadeParams p = NoLookAways();
   SaccadeDrives half;

@@ -105,10 +105,23 @@ struct SaccadeDrives {
 };
 
 /// Persistent per-character saccade state. Plain data: copy it to snapshot a character.
+///
+/// Saccades are events scheduled on the controller's own clock: the state keeps when the
+/// current saccade started and when the next one is due, not a countdown rewritten every
+/// frame. During a fixation a frame advances the clock and compares it with the next
+/// onset; only a new rate (or suppression) reschedules it.
 struct SaccadeState {
   Random rng;
-  double until_next = 1.0;  ///< Fixation left, in mean fixations (so a rate change is smooth).
-  double t = 0.0;           ///< Seconds since the current saccade started.
+  double clock = 0.0;    ///< Seconds this state has run (its steps' sum).
+  double started = 0.0;  ///< Clock at the current (or last) saccade's onset.
+  /// Clock of the next onset: +inf during a saccade and while the fixation clock stops.
+  double next_at = 0.0;
+  /// Fixation left in mean fixations (so a rate change is smooth), as counted when the
+  /// fixation was drawn or last rescheduled.
+  double until_next = 1.0;
+  /// Mean fixation, s, that next_at was scheduled with: 0 while the clock stops
+  /// (suppressed, rate 0), < 0 before the first Run.
+  double mean_fixation_s = -1.0;
   float duration_s = 0.0f;  ///< Of the current (or last) saccade.
   float amplitude = 0.0f;   ///< Great-circle angle of the current (or last) saccade, rad.
   float from_yaw = 0.0f;    ///< Gaze where the current saccade started (or the fixation).
