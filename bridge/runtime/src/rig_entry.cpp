@@ -28,10 +28,22 @@ std::shared_ptr<const RigEntry> BuildRigEntry(animation::RigDesc desc, const Rig
   entry->retarget = std::move(compiled.retarget);
   entry->report = std::move(compiled.report);
   entry->report_text = FormatBindingReport(entry->rig, entry->report);
-  for (int32_t bone : entry->binding.bone)
+  // The driven bones: first those that every frame writes (the shoulders' translations
+  // and the rotations of shoulders, chest, neck, head and eyes, then the breastbone's
+  // scale), so that their offsets share the fewest cache lines of the pose's arrays; then
+  // the rest in role order.
+  using animation::BoneRole;
+  constexpr BoneRole kEveryFrame[] = {BoneRole::kLeftShoulder, BoneRole::kRightShoulder,
+                                      BoneRole::kChest,        BoneRole::kNeck,
+                                      BoneRole::kHead,         BoneRole::kLeftEye,
+                                      BoneRole::kRightEye,     BoneRole::kBreastbone};
+  auto drive = [&](int32_t bone) {
     if (bone >= 0 && std::find(entry->driven_bones.begin(), entry->driven_bones.end(), bone) ==
                          entry->driven_bones.end())
       entry->driven_bones.push_back(bone);
+  };
+  for (BoneRole role : kEveryFrame) drive(entry->binding.bone[static_cast<int>(role)]);
+  for (int32_t bone : entry->binding.bone) drive(bone);
   entry->body = MakeBodyBinding(entry->rig, entry->binding, entry->driven_bones, entry->facing);
   entry->gaze = MakeGazeBinding(entry->rig, entry->binding, entry->driven_bones, entry->facing);
   const auto morph_count = static_cast<int32_t>(entry->rig.morph_names().size());

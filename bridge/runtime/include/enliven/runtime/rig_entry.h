@@ -26,7 +26,9 @@ struct RigEntry {
   animation::Rig rig;
   animation::RigBinding binding;
   animation::RigFacing facing;  ///< Which way the rig faces; each character starts so.
-  std::vector<int32_t> driven_bones;  ///< Rig bone indices the pose carries, in role order.
+  /// Rig bone indices the pose carries: those every frame writes first, then role order
+  /// (rig_entry.cpp).
+  std::vector<int32_t> driven_bones;
   BodyBinding body;
   GazeBinding gaze;
   /// Weight index per MorphChannel: the rig's morph, or, when the rig lacks it, the
