@@ -67,15 +67,16 @@ double PerSecond(float rate_per_min) { return rate_per_min * (1.0 / 60.0); }
 void ScheduleFrom(BlinkState& s, double at, float rate_per_min) {
   s.rate_per_min = rate_per_min;
   const double rate = PerSecond(rate_per_min);
-  s.next_at = s.until_next <= 0.0 ? at
-              : rate > 0.0        ? at + s.until_next / rate
+  s.next_at = s.until_next <= 0.0f ? at
+              : rate > 0.0         ? at + s.until_next / rate
                                   : std::numeric_limits<double>::infinity();
 }
 
 // A new rate at `at`: what is left of the wait, counted at the old rate, runs at the new
 // one from here on (as a countdown of mean intervals would; a rate of 0 stops it).
 void Reschedule(BlinkState& s, double at, float rate_per_min) {
-  if (s.rate_per_min > 0.0f) s.until_next = (s.next_at - at) * PerSecond(s.rate_per_min);
+  if (s.rate_per_min > 0.0f)
+    s.until_next = static_cast<float>((s.next_at - at) * PerSecond(s.rate_per_min));
   ScheduleFrom(s, at, rate_per_min);
 }
 
@@ -98,7 +99,7 @@ BlinkState MakeBlinkState(uint64_t seed, const BlinkParams& params) {
   s.rng = Random::Make(seed, 0xB1);
   // The first wait is drawn like any other but uniformly thinned, so that a crowd created
   // on the same frame spreads its first blinks over the first interval.
-  s.until_next = double{s.rng.Uniform()} * s.rng.LogNormalMeanCv(1.0f, params.interval_cv);
+  s.until_next = s.rng.Uniform() * s.rng.LogNormalMeanCv(1.0f, params.interval_cv);
   return s;
 }
 

@@ -123,25 +123,27 @@ void StartSaccade(SaccadeState& s, const SaccadeParams& p, float amplitude_scale
   s.saccade_count += 1;
 }
 
-double DrawFixation(Random& rng, const SaccadeParams& p, double mean_s) {
+float DrawFixation(Random& rng, const SaccadeParams& p, float mean_s) {
   const float cv = std::clamp(p.fixation_cv, 0.0f, 2.0f);
-  const double draw = rng.LogNormalMeanCv(1.0f, cv);
-  const double min_units = std::max(p.min_fixation_s, 0.01f) / mean_s;
+  const float draw = rng.LogNormalMeanCv(1.0f, cv);
+  const float min_units = std::max(p.min_fixation_s, 0.01f) / mean_s;
   return std::max(draw, min_units);
 }
 
 constexpr double kNever = std::numeric_limits<double>::infinity();
 
 // The next onset of a fixation that is left `until_next` mean fixations after `at`.
-double OnsetAfter(const SaccadeState& s, double at, double mean_fixation_s) {
-  return mean_fixation_s > 0.0 ? at + std::max(s.until_next, 0.0) * mean_fixation_s : kNever;
+double OnsetAfter(const SaccadeState& s, double at, float mean_fixation_s) {
+  return mean_fixation_s > 0.0f ? at + double{std::max(s.until_next, 0.0f)} * mean_fixation_s
+                                : kNever;
 }
 
 // A new mean fixation (a new rate; 0: the clock stops) from the state's clock on: what is
 // left of a fixation under way, counted at the old mean, runs at the new one.
-void Reschedule(SaccadeState& s, double mean_fixation_s) {
+void Reschedule(SaccadeState& s, float mean_fixation_s) {
   if (!s.in_saccade) {
-    if (s.mean_fixation_s > 0.0) s.until_next = (s.next_at - s.clock) / s.mean_fixation_s;
+    if (s.mean_fixation_s > 0.0f)
+      s.until_next = static_cast<float>((s.next_at - s.clock) / s.mean_fixation_s);
     s.next_at = OnsetAfter(s, s.clock, mean_fixation_s);
   }
   s.mean_fixation_s = mean_fixation_s;
@@ -168,7 +170,7 @@ SaccadeState MakeSaccadeState(uint64_t seed, const SaccadeParams& params) {
   SaccadeState s;
   // Stream 0x5ACC is the saccade controller's (blink is 0xB1).
   s.rng = Random::Make(seed, 0x5ACC);
-  s.until_next = double{s.rng.Uniform()} * DrawFixation(s.rng, params, 1.0);
+  s.until_next = s.rng.Uniform() * DrawFixation(s.rng, params, 1.0f);
   s.duration_s = SaccadeDuration(params, 0.0f);
   return s;
 }
@@ -192,10 +194,11 @@ bool SaccadeJob::Run() const {
     const float scale = ClampFinite(d.amplitude_scale, 0.0f, 2.0f, 1.0f);
     const bool suppress = ClampFinite(d.suppress, 0.0f, 1.0f, 0.0f) >= 0.5f;
     // The fixation clock stops (mean 0) while suppressed or at rate 0.
-    const double mean_fix =
+    const float mean_fix =
         suppress || !(rate > 0.0)
-            ? 0.0
-            : std::max(1.0 / rate - mean_saccade_s, double{std::max(p.min_fixation_s, 0.01f)});
+            ? 0.0f
+            : static_cast<float>(std::max(1.0 / rate - mean_saccade_s,
+                                          double{std::max(p.min_fixation_s, 0.01f)}));
     if (mean_fix != s.mean_fixation_s) Reschedule(s, mean_fix);
     // The events inside this step, in order: the saccade in flight ends, the fixation
     // after it runs out, the next saccade starts (and may end too, in a long step).

@@ -59,8 +59,9 @@ struct BlinkState {
   /// Clock at which the next spontaneous blink is due at the current rate (+inf at rate 0).
   double next_at = 0.0;
   /// Time to the next spontaneous blink in mean intervals, as counted at the last onset or
-  /// rate change (the scheduling keeps it across a rate of 0).
-  double until_next = 1.0;
+  /// rate change (the scheduling keeps it across a rate of 0). A float: it is counted down
+  /// only at those events, not every frame.
+  float until_next = 1.0f;
   float rate_per_min = -1.0f;  ///< The rate next_at was scheduled at (< 0: not yet run).
   float close_s = 0.08f;
   float hold_s = 0.01f;

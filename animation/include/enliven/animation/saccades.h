@@ -117,11 +117,11 @@ struct SaccadeState {
   /// Clock of the next onset: +inf during a saccade and while the fixation clock stops.
   double next_at = 0.0;
   /// Fixation left in mean fixations (so a rate change is smooth), as counted when the
-  /// fixation was drawn or last rescheduled.
-  double until_next = 1.0;
+  /// fixation was drawn or last rescheduled (floats: they change only at those events).
+  float until_next = 1.0f;
   /// Mean fixation, s, that next_at was scheduled with: 0 while the clock stops
   /// (suppressed, rate 0), < 0 before the first Run.
-  double mean_fixation_s = -1.0;
+  float mean_fixation_s = -1.0f;
   float duration_s = 0.0f;  ///< Of the current (or last) saccade.
   float amplitude = 0.0f;   ///< Great-circle angle of the current (or last) saccade, rad.
   float from_yaw = 0.0f;    ///< Gaze where the current saccade started (or the fixation).
