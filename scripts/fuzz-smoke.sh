@@ -20,7 +20,7 @@ jobs="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
 assets="${ASSETS_DIR:-}"
 if [[ -z "$assets" && -d ../shared/assets ]]; then assets="$(cd ../shared/assets && pwd)"; fi
 targets=("$@")
-((${#targets[@]})) || targets=(fuzz_gltf fuzz_profile fuzz_mapping fuzz_expressions fuzz_api fuzz_scenario fuzz_viewer_control)
+((${#targets[@]})) || targets=(fuzz_gltf fuzz_profile fuzz_mapping fuzz_expressions fuzz_api fuzz_scenario fuzz_viewer_control fuzz_look_at)
 
 BUILD_DIR="$build_dir" scripts/install-deps.sh fuzz
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -93,7 +93,7 @@ struct BreathColumns {
 static_assert(sizeof(BreathingOutput) == 8 * sizeof(float));
 
 // Lane l of the eight columns is output l's eight floats (for the first `count` lanes).
-inline void StoreRows(const simd::F1 (&col)[8], int count, BreathingOutput* out) {
+[[maybe_unused]] inline void StoreRows(const simd::F1 (&col)[8], int count, BreathingOutput* out) {
   if (count < 1) return;
   float row[8];
   for (int f = 0; f < 8; ++f) row[f] = col[f].v;

@@ -9,7 +9,8 @@ file(GLOB ENLIVEN_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 # GCC or Clang, and never with FMA contraction, so that they give the 4-lane SSE2 passes'
 # bits (simd_lanes.h). ENLIVEN_AVX2=OFF builds without them.
 option(ENLIVEN_AVX2 "Build the AVX2 passes, chosen at run time" ON)
-set(ENLIVEN_RUNTIME_AVX2_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/gaze_pose_pass_avx2.cpp)
+set(ENLIVEN_RUNTIME_AVX2_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/gaze_pose_pass_avx2.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/look_at_batch_avx2.cpp)
 list(REMOVE_ITEM ENLIVEN_RUNTIME_SOURCES ${ENLIVEN_RUNTIME_AVX2_SOURCES})
 set(ENLIVEN_RUNTIME_HAS_AVX2 OFF)
 if(ENLIVEN_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$"

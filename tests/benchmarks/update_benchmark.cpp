@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "enliven/animation/look_at.h"
+#include "enliven/runtime/look_at_batch.h"
 #include "enliven/enliven.h"
 #include "per_character.h"
 
@@ -110,6 +111,38 @@ void BM_LookAtSolveOnly(benchmark::State& state) {
   SetTimePerCharacter(state, n);
 }
 BENCHMARK(BM_LookAtSolveOnly)->Arg(1)->Arg(100)->Arg(10000);
+
+// The batched look-at (enliven/runtime/look_at_batch.h): the same solve with limits and
+// the eye-head split, for as many heads in columns, 8 at a time on AVX2.
+void BM_LookAtBatch(benchmark::State& state) {
+  const auto n = static_cast<uint32_t>(state.range(0));
+  std::vector<float> in[11], out[8];
+  for (auto& c : in) c.assign(n, 0.0f);
+  for (auto& c : out) c.assign(n, 0.0f);
+  std::vector<uint8_t> flags(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    const float a = 0.001f * static_cast<float>(i);
+    in[0][i] = 1.0f;  // parent at rest
+    in[5][i] = 1.65f, in[6][i] = 0.09f;
+    in[7][i] = 2.0f * std::sin(a), in[8][i] = 1.7f, in[9][i] = 2.0f * std::cos(a);
+  }
+  enliven::runtime::LookAtBatch b;
+  b.count = n;
+  for (int k = 0; k < 4; ++k) b.parent_rotation[k] = in[k].data();
+  for (int k = 0; k < 3; ++k) b.head_position[k] = in[4 + k].data(), b.target[k] = in[7 + k].data();
+  b.fallback_yaw = in[10].data();
+  b.head_yaw = out[0].data(), b.head_pitch = out[1].data();
+  b.eye_yaw = out[2].data(), b.eye_pitch = out[3].data();
+  for (int k = 0; k < 4; ++k) b.head_rotation[k] = out[4 + k].data();
+  b.flags = flags.data();
+  const enliven::runtime::LookAtBatchSettings settings;
+  for (auto _ : state) {
+    enliven::runtime::SolveLookAtBatch(settings, b);
+    benchmark::ClobberMemory();
+  }
+  SetTimePerCharacter(state, n);
+}
+BENCHMARK(BM_LookAtBatch)->Arg(100)->Arg(10000);
 
 // The same with a handful of channel expressions on every character (and an engine-fed
 // forearm for the biceps drivers to read).

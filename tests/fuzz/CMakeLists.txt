@@ -10,7 +10,7 @@ add_library(enliven_fuzz_tinygltf OBJECT tinygltf_impl.cpp)
 target_link_libraries(enliven_fuzz_tinygltf PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 
 set(ENLIVEN_FUZZ_TARGETS fuzz_gltf fuzz_profile fuzz_mapping fuzz_expressions fuzz_api fuzz_scenario
-  fuzz_viewer_control)
+  fuzz_viewer_control fuzz_look_at)
 foreach(_t ${ENLIVEN_FUZZ_TARGETS})
   add_executable(${_t} ${_t}.cpp)
   # The harnesses reach the bridge's internal rig and mapping code (bridge/src).

@@ -29,7 +29,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kTargets[] = {"fuzz_gltf", "fuzz_profile", "fuzz_mapping",
-                                    "fuzz_expressions", "fuzz_api", "fuzz_scenario", "fuzz_viewer_control"};
+                                    "fuzz_expressions", "fuzz_api", "fuzz_scenario", "fuzz_viewer_control",
+                                    "fuzz_look_at"};
 
 bool Write(const fs::path& path, const void* data, size_t size) {
   if (fs::exists(path)) return true;

@@ -2,29 +2,17 @@
 // SPDX-License-Identifier: MIT
 #include "gaze_pose_pass.h"
 
-#include <cstdlib>
-#include <cstring>
+#include "simd_dispatch.h"
 
 namespace enliven::runtime {
 
 #if defined(ENLIVEN_GAZE_AVX2)
 void RunGazePosePassAvx2(GazePoseBlock& b, const GazePoseConstants& c);  // gaze_pose_pass_avx2.cpp
-
-namespace {
-// Asked once: a CPU does not change under a running program. ENLIVEN_SIMD=sse2 in the
-// environment keeps the 4-lane path on an AVX2 machine (to measure it, or to compare).
-bool UseAvx2() {
-  const char* forced = std::getenv("ENLIVEN_SIMD");
-  if (forced != nullptr && std::strcmp(forced, "sse2") == 0) return false;
-  return __builtin_cpu_supports("avx2") != 0;
-}
-const bool kHasAvx2 = UseAvx2();
-}  // namespace
 #endif
 
 void RunGazePosePass(GazePoseBlock& b, const GazePoseConstants& c) {
 #if defined(ENLIVEN_GAZE_AVX2)
-  if (kHasAvx2) {
+  if (UseAvx2Lanes()) {
     RunGazePosePassAvx2(b, c);
     return;
   }
@@ -48,7 +36,7 @@ bool RunGazePosePassOn(int width, GazePoseBlock& b, const GazePoseConstants& c) 
 #endif
 #if defined(ENLIVEN_GAZE_AVX2)
     case 8:
-      if (!kHasAvx2) return false;
+      if (!UseAvx2Lanes()) return false;
       RunGazePosePassAvx2(b, c);
       return true;
 #endif
