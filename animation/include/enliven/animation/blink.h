@@ -15,18 +15,18 @@ namespace enliven::animation {
 
 /// Shape of the blinks. Defaults follow shared/HUMAN_DATA.md section 1.
 struct BlinkParams {
-  float interval_cv = 0.6f;    ///< CV of the inter-blink interval (Garcia 2011: 3.1/5.2).
-  float close_min_s = 0.060f;  ///< Lid down-phase, drawn per blink in [min, max]:
-  float close_max_s = 0.095f;  ///< spontaneous blinks close in ~66 ms (search-coil data).
-  float hold_min_s = 0.006f;   ///< Full closure lasts ~8 ms.
+  float interval_cv = 0.6f;        ///< CV of the inter-blink interval (Garcia 2011: 3.1/5.2).
+  float close_min_s = 0.060f;      ///< Lid down-phase, drawn per blink in [min, max]:
+  float close_max_s = 0.095f;      ///< spontaneous blinks close in ~66 ms (search-coil data).
+  float hold_min_s = 0.006f;       ///< Full closure lasts ~8 ms.
   float hold_max_s = 0.020f;
-  float reopen_ratio_min = 1.8f;  ///< Reopen time / close time: lids reopen about 2x slower
-  float reopen_ratio_max = 2.4f;  ///< than they close (Trutoiu 2011).
-  float partial_share = 0.53f;    ///< Share of partial blinks (Ousler 2014: 52.9 %).
-  float partial_min = 0.45f;      ///< Peak lid closure of a partial blink, drawn in [min, max].
+  float reopen_ratio_min = 1.8f;   ///< Reopen time / close time: lids reopen about 2x slower
+  float reopen_ratio_max = 2.4f;   ///< than they close (Trutoiu 2011).
+  float partial_share = 0.53f;     ///< Share of partial blinks (Ousler 2014: 52.9 %).
+  float partial_min = 0.45f;       ///< Peak lid closure of a partial blink, drawn in [min, max].
   float partial_max = 0.85f;
-  float eye_offset_min_s = 0.002f;  ///< One eye lags the other by [min, max], random side
-  float eye_offset_max_s = 0.006f;  ///< (Second Life uses 5 ms; under one 144 fps frame).
+  float eye_offset_min_s = 0.002f; ///< One eye lags the other by [min, max], random side
+  float eye_offset_max_s = 0.006f; ///< (Second Life uses 5 ms; under one 144 fps frame).
   /// Hold of a long closure, drawn in [min, max]: the ~1 s microsleeps at which PERCLOS
   /// passes 10 % (VSS 2012, HUMAN_DATA 1); judgement on the spread.
   float long_hold_min_s = 1.0f;
@@ -69,8 +69,8 @@ struct BlinkState {
   float amplitude = 1.0f;
   float offset_s[2] = {0.0f, 0.0f};  ///< Per-eye start delay of the current blink.
   float wink_hold_s[2] = {0.0f, 0.0f};
-  uint32_t pending = 0;      ///< A requested blink waits for the current one.
-  uint32_t blink_count = 0;  ///< Blinks started so far (wraps).
+  uint32_t pending = 0;              ///< A requested blink waits for the current one.
+  uint32_t blink_count = 0;          ///< Blinks started so far (wraps).
 };
 
 enum class Eye : uint8_t { kLeft = 0, kRight = 1 };
@@ -92,12 +92,12 @@ inline constexpr float kBlinkMaxStep = 0.1f;
 
 /// Advances `states` by `dt` and writes each eye's lid closure in [0, 1].
 struct BlinkJob {
-  float dt = 0.0f;                      ///< Seconds. [Limit: >= 0, finite]
-  const BlinkParams* params = nullptr;  ///< Shared by the range.
-  std::span<const BlinkDrives> drives;  ///< One per state.
+  float dt = 0.0f;                          ///< Seconds. [Limit: >= 0, finite]
+  const BlinkParams* params = nullptr;      ///< Shared by the range.
+  std::span<const BlinkDrives> drives;      ///< One per state.
   std::span<BlinkState> states;
-  std::span<float> out_left;   ///< eyeBlinkLeft weight per state.
-  std::span<float> out_right;  ///< eyeBlinkRight weight per state.
+  std::span<float> out_left;                ///< eyeBlinkLeft weight per state.
+  std::span<float> out_right;               ///< eyeBlinkRight weight per state.
 
   bool Validate() const;
   /// Returns false (and does nothing) when Validate() fails. Never allocates.

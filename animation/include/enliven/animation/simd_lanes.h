@@ -48,7 +48,6 @@ struct F1 {
   static bool MaskFrom(const uint8_t* p) { return *p != 0; }
 };
 inline bool And(bool a, bool b) { return a && b; }
-inline bool Or(bool a, bool b) { return a || b; }
 inline bool Not(bool a) { return !a; }
 
 #if defined(__SSE2__)
@@ -83,7 +82,6 @@ struct F4 {
   }
 };
 inline F4::Mask And(F4::Mask a, F4::Mask b) { return {_mm_and_ps(a.m, b.m)}; }
-inline F4::Mask Or(F4::Mask a, F4::Mask b) { return {_mm_or_ps(a.m, b.m)}; }
 inline F4::Mask Not(F4::Mask a) {
   return {_mm_xor_ps(a.m, _mm_castsi128_ps(_mm_set1_epi32(-1)))};
 }
@@ -119,7 +117,6 @@ struct F8 {
   }
 };
 inline F8::Mask And(F8::Mask a, F8::Mask b) { return {_mm256_and_ps(a.m, b.m)}; }
-inline F8::Mask Or(F8::Mask a, F8::Mask b) { return {_mm256_or_ps(a.m, b.m)}; }
 inline F8::Mask Not(F8::Mask a) {
   return {_mm256_xor_ps(a.m, _mm256_castsi256_ps(_mm256_set1_epi32(-1)))};
 }
