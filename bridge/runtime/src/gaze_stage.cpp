@@ -115,7 +115,7 @@ GazeStage::GazeStage(const Hooks* h)
       rng_(HookAllocator<animation::Random>(h)),
       vergence_(HookAllocator<float>(h)),
       blink_armed_(HookAllocator<uint8_t>(h)),
-      bout_left_(HookAllocator<float>(h)),
+      bout_end_(HookAllocator<double>(h)),
       frame_(HookAllocator<GazeFrame>(h)) {
   settings_.Derive();
 }
@@ -134,7 +134,7 @@ void GazeStage::Reserve(uint32_t n) {
   rng_.reserve(n);
   vergence_.reserve(n);
   blink_armed_.reserve(n);
-  bout_left_.reserve(n);
+  bout_end_.reserve(n);
   frame_.reserve(n);
 }
 
@@ -153,7 +153,7 @@ void GazeStage::Push(uint64_t seed) {
   rng_.push_back(animation::Random::Make(seed, 0x6A2E));
   vergence_.push_back(0.0f);
   blink_armed_.push_back(1);
-  bout_left_.push_back(-1.0f);
+  bout_end_.push_back(-1.0);
   frame_.push_back(GazeFrame{});
 }
 
@@ -171,7 +171,7 @@ void GazeStage::SwapRemove(uint32_t i) {
   Remove(rng_, i);
   Remove(vergence_, i);
   Remove(blink_armed_, i);
-  Remove(bout_left_, i);
+  Remove(bout_end_, i);
   Remove(frame_, i);
 }
 
@@ -189,15 +189,18 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
   // P's world transform of each tracking character, from step 2 to step 4.
   glm::mat4 parent_world[kChunk];
   const float step = std::min(dt, animation::kGazeMaxStep);
-  // 0. Conversation: mutual-gaze and aversion bouts while talking to the target. The
-  //    leftover of a bout carries into the next, so bouts do not depend on the frame rate.
+  // 0. Conversation: mutual-gaze and aversion bouts while talking to the target, as events
+  //    on the character's gaze clock (its saccade controller's, which steps by `step` in
+  //    step 1 below): a frame compares the clock with the bout's end. The leftover of a
+  //    bout carries into the next, so bouts do not depend on the frame rate. Out of
+  //    conversation nothing is rewritten (a line left clean is not written back).
   for (uint32_t i = first; i < first + count; ++i) {
     const GazeInput& in = input_[i];
     GazeFrame& f = frame_[i];
-    float& left = bout_left_[i];
+    double& end = bout_end_[i];
     if (!in.has_target || in.conversation == 0) {
-      left = -1.0f;
-      f.averting = 0;
+      if (end >= 0.0) end = -1.0;
+      if (f.averting) f.averting = 0;
       continue;
     }
     const bool speaking = in.conversation == 2;
@@ -206,14 +209,18 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
                                   : (speaking ? s.speaking_mutual_s : s.listening_mutual_s);
       return rng_[i].LogNormalMeanCv(mean, s.bout_cv);
     };
-    if (left < 0.0f) {  // a conversation starts with the partner
+    static_assert(animation::kGazeMaxStep == animation::kSaccadeMaxStep,
+                  "the bouts' clock is the saccades': both must step by the same clamp");
+    // The clock at the start of this frame's step.
+    const double clock = saccade_[i].clock;
+    if (end < 0.0) {  // a conversation starts with the partner
       f.averting = 0;
-      left = draw(false);
+      end = clock + double{draw(false)};
     }
-    left -= step;
-    while (left <= 0.0f) {
+    const double now = clock + double{step};
+    while (end <= now) {
       f.averting ^= 1;
-      left += std::max(draw(f.averting != 0), 0.05f);
+      end += double{std::max(draw(f.averting != 0), 0.05f)};
     }
   }
   // 1. Wander: no saccade starts while the character attends to a target. (Written when it

@@ -191,7 +191,8 @@ class GazeStage {
   Vec<animation::Random> rng_;  ///< Draws for gaze-triggered blinks.
   Vec<float> vergence_;         ///< Current vergence angle, rad.
   Vec<uint8_t> blink_armed_;    ///< A shift over the threshold may trigger a blink.
-  Vec<float> bout_left_;        ///< Seconds left in the conversational bout; < 0: none.
+  /// When the conversational bout ends, on the saccade controller's clock; < 0: none.
+  Vec<double> bout_end_;
   Vec<GazeFrame> frame_;
 };
 
