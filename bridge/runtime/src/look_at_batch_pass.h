@@ -14,11 +14,13 @@
 #include "enliven/animation/fast_trig.h"
 #include "enliven/animation/simd_lanes.h"
 #include "enliven/runtime/look_at_batch.h"
+#include "lane_math.h"
 
 namespace enliven::runtime::look_at_pass {
 
 using simd::And;
 using simd::Not;
+using namespace lane_math;  // NOLINT: the pass is written in its vocabulary
 
 /// The settings as the pass reads them (checked and derived once per batch).
 struct Constants {
@@ -82,27 +84,25 @@ struct Lanes {
     // The direction to the target in the parent's frame, times |q|^2: q* v q for any q,
     // (w^2 - u.u) v + 2 (u.v) u - 2 w (u x v). Angles and the ratios below do not depend
     // on the scale, so q is not normalised (a zero or non-finite one has no frame).
-    const L qw = in[0], qx = in[1], qy = in[2], qz = in[3];
-    const L uu = qx * qx + qy * qy + qz * qz;
+    const L qw = in[0];
+    const V3<L> u{in[1], in[2], in[3]};
+    const L uu = Dot(u, u);
     const L n2 = qw * qw + uu;
     const M q_ok = And(n2 > K(1e-12f), K(std::numeric_limits<float>::max()) >= n2);
-    const L vx = in[7] - in[4];
-    const L vy = in[8] - in[5];
-    const L vz = in[9] - in[6];
-    const L cx = qy * vz - vy * qz, cy = qz * vx - vz * qx, cz = qx * vy - vx * qy;
-    const L s0 = qw * qw - uu, s1 = K(2.0f) * (qx * vx + qy * vy + qz * vz), s2 = K(2.0f) * qw;
-    const L dx = s0 * vx + s1 * qx - s2 * cx;
-    const L dy = s0 * vy + s1 * qy - s2 * cy;
-    const L dz = s0 * vz + s1 * qz - s2 * cz;
+    const V3<L> v = Sub(V3<L>{in[7], in[8], in[9]}, V3<L>{in[4], in[5], in[6]});
+    const V3<L> d = Sub(Add(Scale(qw * qw - uu, v), Scale(K(2.0f) * Dot(u, v), u)),
+                        Scale(K(2.0f) * qw, Cross(u, v)));
     // Distances squared, scaled by |q|^4 like d's. (NaN fails both compares: a non-finite
     // input is degenerate too.)
-    const L distance2 = dx * dx + dy * dy + dz * dz;
+    const L distance2 = Dot(d, d);
     const L min_d = K(c.min_distance) * n2;
     const M ok = And(
         q_ok, And(distance2 >= min_d * min_d, K(std::numeric_limits<float>::max()) >= distance2));
-    const L x = dx * K(c.side[0]) + dy * K(c.side[1]) + dz * K(c.side[2]);
-    const L y = dx * K(c.up[0]) + dy * K(c.up[1]) + dz * K(c.up[2]);
-    const L z = dx * K(c.forward[0]) + dy * K(c.forward[1]) + dz * K(c.forward[2]);
+    const V3<L> side{K(c.side[0]), K(c.side[1]), K(c.side[2])};
+    const V3<L> up{K(c.up[0]), K(c.up[1]), K(c.up[2])};
+    const L x = Dot(d, side);
+    const L y = Dot(d, up);
+    const L z = Dot(d, V3<L>{K(c.forward[0]), K(c.forward[1]), K(c.forward[2])});
     const L horizontal2 = x * x + z * z;
     const L horizontal = Sqrt(horizontal2);
     // horizontal <= 1e-6 distance, as SolveLookAtYawPitch's kVerticalRatio.
@@ -136,19 +136,15 @@ struct Lanes {
                     Select(vertical, K(4.0f), zero) + Select(ok, zero, K(8.0f));
 
     // The head's rotation: angleAxis(yaw, up) * angleAxis(-pitch, side).
-    L sy, cyaw, sp, cp;
-    animation::SinCosSmall(K(0.5f) * head_yaw, &sy, &cyaw);
-    animation::SinCosSmall(K(-0.5f) * head_pitch, &sp, &cp);
-    const L aw = cyaw, ax = K(c.up[0]) * sy, ay = K(c.up[1]) * sy, az = K(c.up[2]) * sy;
-    const L bw = cp, bx = K(c.side[0]) * sp, by = K(c.side[1]) * sp, bz = K(c.side[2]) * sp;
+    const Q<L> rotation = YawPitchRotation(head_yaw, head_pitch, up, side);
     out[0] = head_yaw;
     out[1] = head_pitch;
     out[2] = eye_yaw;
     out[3] = eye_pitch;
-    out[4] = aw * bw - ax * bx - ay * by - az * bz;
-    out[5] = aw * bx + ax * bw + ay * bz - az * by;
-    out[6] = aw * by + ay * bw + az * bx - ax * bz;
-    out[7] = aw * bz + az * bw + ax * by - ay * bx;
+    out[4] = rotation.w;
+    out[5] = rotation.x;
+    out[6] = rotation.y;
+    out[7] = rotation.z;
     out[8] = flags;
   }
 };
