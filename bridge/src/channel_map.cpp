@@ -68,8 +68,8 @@ void PoseGatherJob::Run() const {
       r[3] = q.w;
     }
     if (translations) {
-      const glm::vec3 t = slot >= 0 ? (local ? rest.translation + pose->translations[s]
-                                             : pose->translations[s])
+      const glm::vec3 t = slot >= 0 ? (local ? rest.translation + pose->translation(s)
+                                             : pose->translation(s))
                                     : (local ? rest.translation : identity.translation);
       float* p = translations + 3 * static_cast<size_t>(j);
       p[0] = t.x;
@@ -77,7 +77,7 @@ void PoseGatherJob::Run() const {
       p[2] = t.z;
     }
     if (scales) {
-      const glm::vec3 c = slot >= 0 ? (local ? rest.scale * pose->scales[s] : pose->scales[s])
+      const glm::vec3 c = slot >= 0 ? (local ? rest.scale * pose->scale(s) : pose->scale(s))
                                     : (local ? rest.scale : identity.scale);
       float* p = scales + 3 * static_cast<size_t>(j);
       p[0] = c.x;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include "support/character_fixture.h"
@@ -74,6 +75,50 @@ TEST(Expressions, RemovingTheSetPutsTheBicepsBackToRest) {
   EXPECT_FLOAT_EQ(BicepsScale(f, c), 1.0f);
   EXPECT_EQ(enl_character_set_expressions(f.context(), c, set), ENL_ERROR_INVALID_HANDLE);
   EXPECT_EQ(enl_expressions_destroy(f.context(), set), ENL_ERROR_INVALID_HANDLE);
+}
+
+// The pose keeps translations and scales only for the bones the body moves, with one
+// entry at rest that every other bone reads (pose_buffers.h): a set that moves or scales
+// another bone gives the character an entry for every bone, and the others stay as they
+// were. Compared bit for bit with a twin on the same seed and no set.
+TEST(Expressions, ABoneASetMovesOrScalesMovesAloneAndTheRestStayTheTwinsPose) {
+  CharacterFixture f;
+  const enl_character with = f.Create(7), twin = f.Create(7);
+  enl_expression_desc d[2]{};
+  d[0].output = "leftBiceps.scale";
+  d[0].expression = "1.2";
+  d[1].output = "rightUpperArm.ty";
+  d[1].expression = "0.01";
+  enl_expressions set{};
+  ASSERT_EQ(enl_expressions_create(f.context(), d, 2, &set, nullptr), ENL_OK) << enl_last_error();
+  for (int frame = 0; frame < 30; ++frame) ASSERT_EQ(enl_context_update(f.context(), 1.0f / 60.0f), ENL_OK);
+  ASSERT_EQ(enl_character_set_expressions(f.context(), with, set), ENL_OK) << enl_last_error();
+  const int biceps = f.BoneIndex(with, "leftBiceps"), arm = f.BoneIndex(with, "rightUpperArm");
+  auto same = [](const enl_bone_pose& a, const enl_bone_pose& b) {
+    return std::memcmp(&a, &b, sizeof(a)) == 0;
+  };
+  for (int frame = 0; frame < 30; ++frame) {
+    ASSERT_EQ(enl_context_update(f.context(), 1.0f / 60.0f), ENL_OK);
+    const std::vector<enl_bone_pose> a = f.Bones(with), b = f.Bones(twin);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t k = 0; k < a.size(); ++k) {
+      if (static_cast<int>(k) == biceps) {
+        EXPECT_EQ(a[k].scale[0], 1.2f);
+        EXPECT_EQ(a[k].scale[2], 1.2f);
+        EXPECT_EQ(a[k].translation[1], 0.0f);
+      } else if (static_cast<int>(k) == arm) {
+        EXPECT_EQ(a[k].translation[1], 0.01f);
+        EXPECT_EQ(a[k].scale[1], 1.0f);
+      } else {
+        EXPECT_TRUE(same(a[k], b[k])) << "bone " << k << ", frame " << frame;
+      }
+    }
+  }
+  // Taken away, the set leaves both bones at rest: the twin's pose again.
+  ASSERT_EQ(enl_character_set_expressions(f.context(), with, enl_expressions{}), ENL_OK);
+  ASSERT_EQ(enl_context_update(f.context(), 1.0f / 60.0f), ENL_OK);
+  const std::vector<enl_bone_pose> a = f.Bones(with), b = f.Bones(twin);
+  for (size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(same(a[k], b[k])) << "bone " << k;
 }
 
 TEST(Expressions, ReadEnlivensOwnPoseWhenTheEngineFeedsNothing) {

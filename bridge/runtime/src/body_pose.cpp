@@ -140,6 +140,21 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
     else if (b >= 0)
       body.shoulder_lift[h] = facing.up;
   }
+  // The slots that move or scale, each with its own entry (unbound roles share the
+  // scratch slot's); every other slot reads the shared rest entry.
+  body.moves.index.assign(driven_bones.size() + 1, 0xFFFF);
+  auto move_entry = [&](BoneRole role) {
+    uint16_t& m = body.moves.index[static_cast<size_t>(body.slot[static_cast<int>(role)])];
+    if (m == 0xFFFF) m = body.moves.count++;
+    return m;
+  };
+  body.breastbone_move = move_entry(BoneRole::kBreastbone);
+  body.shoulder_move[0] = move_entry(BoneRole::kLeftShoulder);
+  body.shoulder_move[1] = move_entry(BoneRole::kRightShoulder);
+  uint16_t& scratch_move = body.moves.index[static_cast<size_t>(scratch)];
+  if (scratch_move == 0xFFFF) scratch_move = body.moves.count++;
+  for (uint16_t& m : body.moves.index)
+    if (m == 0xFFFF) m = body.moves.count;
   for (const FingerRole& f : kFingerRoles) {
     const int32_t b = binding.bone[static_cast<int>(f.role)];
     if (b < 0 || body.slot[static_cast<int>(f.role)] == scratch) continue;
@@ -157,7 +172,7 @@ void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& 
                      const animation::GripOutput& grip, const animation::IdleNoiseOutput& noise,
                      bool fingers, PoseBuffers& pose) {
   auto slot = [&](BoneRole r) { return body.slot[static_cast<int>(r)]; };
-  pose.scales[slot(BoneRole::kBreastbone)] =
+  pose.scales[body.breastbone_move] =
       glm::vec3(breathing.breastbone_scale[0], breathing.breastbone_scale[1],
                 breathing.breastbone_scale[2]);
   pose.rotations[slot(BoneRole::kChest)] =
@@ -165,12 +180,12 @@ void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& 
                       noise.chest_rad[0] + breathing.chest_pitch_rad, noise.chest_rad[1],
                       noise.chest_rad[2]);
   const int16_t ls = slot(BoneRole::kLeftShoulder);
-  pose.translations[ls] = breathing.shoulder_lift_m * body.shoulder_lift[0];
+  pose.translations[body.shoulder_move[0]] = breathing.shoulder_lift_m * body.shoulder_lift[0];
   pose.rotations[ls] = SmallRotationIn(body.shoulder_axes[0], body.shoulder_axes_identity[0] != 0,
                                        noise.left_shoulder_rad[0], noise.left_shoulder_rad[1],
                                        noise.left_shoulder_rad[2]);
   const int16_t rs = slot(BoneRole::kRightShoulder);
-  pose.translations[rs] = breathing.shoulder_lift_m * body.shoulder_lift[1];
+  pose.translations[body.shoulder_move[1]] = breathing.shoulder_lift_m * body.shoulder_lift[1];
   pose.rotations[rs] = SmallRotationIn(body.shoulder_axes[1], body.shoulder_axes_identity[1] != 0,
                                        noise.right_shoulder_rad[0], noise.right_shoulder_rad[1],
                                        noise.right_shoulder_rad[2]);

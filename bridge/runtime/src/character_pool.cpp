@@ -135,7 +135,7 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   const RigEntry& rig = *setup.rig;
   pose.rig = setup.rig;
   pose.weights.assign(rig.rig.morph_names().size() + animation::kMorphChannelCount + 1, 0.0f);
-  pose.AssignBones(rig.driven_bones.size());
+  pose.AssignBones(rig.driven_bones.size(), rig.body.moves);
 
   uint32_t slot;
   if (!free_slots_.empty()) {
@@ -625,6 +625,19 @@ void ResetOutputs(PoseBuffers& pose, const animation::ExpressionSet& set) {
   }
 }
 
+// The set writes a translation or scale of a bone that `pose` keeps at the shared rest.
+bool NeedsMovableBones(const PoseBuffers& pose, const animation::ExpressionSet& set) {
+  for (int32_t id : set.outputs()) {
+    if (id >= kMorphChannelBase) continue;
+    const auto c = static_cast<BoneComponent>(id % kBoneComponentCount);
+    if (c == BoneComponent::kRotX || c == BoneComponent::kRotY || c == BoneComponent::kRotZ)
+      continue;
+    const int16_t slot = pose.rig->body.slot[static_cast<size_t>(id / kBoneComponentCount)];
+    if (!pose.CanMove(static_cast<uint32_t>(slot))) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 void CharacterPool::RunExpressions(uint32_t first, uint32_t count, uint32_t update_slot) {
@@ -687,6 +700,11 @@ bool CharacterPool::SetExpressions(uint32_t dense, uint32_t id) {
     if (k == kInvalid) return false;
     slot_plus_one = k + 1;
   }
+  // A set that moves or scales a bone the body does not gets room for every bone's
+  // translation and scale now (may throw bad_alloc, before anything changed), so its
+  // frames never allocate.
+  if (slot_plus_one != 0 && NeedsMovableBones(pose_[dense], *expression_sets_[slot_plus_one - 1].set))
+    pose_[dense].MakeAllMovable();
   const uint32_t old = expression_set_[dense];
   if (old != 0 && old != slot_plus_one) {
     ResetOutputs(pose_[dense], *expression_sets_[old - 1].set);

@@ -66,13 +66,14 @@ void WriteBoneComponent(PoseBuffers& pose, uint32_t slot, BoneComponent c, float
       pose.rotations[slot] = glm::quat(e);
       return;
     }
-    case BoneComponent::kTx: pose.translations[slot].x = value; return;
-    case BoneComponent::kTy: pose.translations[slot].y = value; return;
-    case BoneComponent::kTz: pose.translations[slot].z = value; return;
-    case BoneComponent::kScale: pose.scales[slot] = glm::vec3(value); return;
-    case BoneComponent::kSx: pose.scales[slot].x = value; return;
-    case BoneComponent::kSy: pose.scales[slot].y = value; return;
-    case BoneComponent::kSz: pose.scales[slot].z = value; return;
+    // (The set made the slot movable when it was given to the character.)
+    case BoneComponent::kTx: pose.translation_at(slot).x = value; return;
+    case BoneComponent::kTy: pose.translation_at(slot).y = value; return;
+    case BoneComponent::kTz: pose.translation_at(slot).z = value; return;
+    case BoneComponent::kScale: pose.scale_at(slot) = glm::vec3(value); return;
+    case BoneComponent::kSx: pose.scale_at(slot).x = value; return;
+    case BoneComponent::kSy: pose.scale_at(slot).y = value; return;
+    case BoneComponent::kSz: pose.scale_at(slot).z = value; return;
     case BoneComponent::kCount: return;
   }
 }

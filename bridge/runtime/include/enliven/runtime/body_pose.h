@@ -44,6 +44,12 @@ struct BodyBinding {
   /// One metre of shoulder lift along the character's up, in each shoulder's parent
   /// space: the rig's own units (a 0.01 armature makes it 100 units).
   std::array<glm::vec3, 2> shoulder_lift{glm::vec3(0, 1, 0), glm::vec3(0, 1, 0)};
+  /// The slots that can move or scale (pose_buffers.h): the breastbone, the shoulders and
+  /// the scratch slot (unbound roles write there), and each one's entry, which stays the
+  /// same when a pose makes every slot movable.
+  MoveTable moves;
+  uint16_t breastbone_move = 0;
+  std::array<uint16_t, 2> shoulder_move{};
 };
 
 /// `driven_bones` are the rig bone indices of the character's offsets, in order.
