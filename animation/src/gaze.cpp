@@ -123,6 +123,12 @@ bool GazeJob::Run() const {
                        s.settled_has_target == d.has_target &&
                        std::memcmp(&old_dy, &dy, sizeof(float)) == 0 &&
                        std::memcmp(&old_dp, &dp, sizeof(float)) == 0;
+    if (fixed && outputs_kept) {
+      // The state stays as it was, and so does the output computed from it last time,
+      // but for the head's motion, which stopped.
+      if (outputs[i].head_moving) outputs[i].head_moving = 0;
+      continue;
+    }
     s.settled = 0;
     GazeState before_step = s;
     bool moved = false;

@@ -26,12 +26,13 @@ struct Sim {
   std::vector<GazeDrives> drives = std::vector<GazeDrives>(1);
   std::vector<GazeState> states = std::vector<GazeState>(1);
   std::vector<GazeOutput> out = std::vector<GazeOutput>(1);
+  bool outputs_kept = false;  ///< GazeJob::outputs_kept: `out` is kept from Step to Step.
 
   GazeOutput Step(float dt, float yaw, float pitch, bool target = true) {
     drives[0].desired_yaw = yaw;
     drives[0].desired_pitch = pitch;
     drives[0].has_target = target ? 1 : 0;
-    GazeJob job{dt, &params, drives, states, out};
+    GazeJob job{dt, &params, drives, states, out, outputs_kept};
     EXPECT_TRUE(job.Run());
     return out[0];
   }
@@ -260,21 +261,25 @@ TEST(Gaze, HeadSettlesForAnyHeldGazeWithOrWithoutTarget) {
 
 // A gaze at rest skips its sub-steps (GazeState::settled): the same bits as running them,
 // and whatever it depends on wakes it: a new desired gaze, the target flag, the params, dt.
+// With its outputs kept (GazeJob::outputs_kept) it does not write them either: the same
+// bits again, the head's motion flag down from the first frame at rest.
 TEST(Gaze, ASettledGazeSkipsItsWorkAndWakesForWhatItDependsOn) {
-  for (int change = 0; change < 4; ++change) {
+  for (int change = 0; change < 8; ++change) {
     Sim skip, full;
+    skip.outputs_kept = change >= 4;
     for (int f = 0; f < 240; ++f) {
-      skip.Step(1.0f / 60.0f, 40.0f * kDeg, 5.0f * kDeg);
-      full.Step(1.0f / 60.0f, 40.0f * kDeg, 5.0f * kDeg);
+      const GazeOutput a = skip.Step(1.0f / 60.0f, 40.0f * kDeg, 5.0f * kDeg);
+      const GazeOutput b = full.Step(1.0f / 60.0f, 40.0f * kDeg, 5.0f * kDeg);
       full.states[0].settled = 0;  // the reference never skips
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof(a)), 0) << "change " << change << " frame " << f;
     }
     ASSERT_EQ(skip.states[0].settled, 1) << "the head came to rest";
     float yaw = 40.0f * kDeg, dt = 1.0f / 60.0f;
     bool target = true;
-    if (change == 0) yaw = 20.0f * kDeg;
-    if (change == 1) target = false;
-    if (change == 2) skip.params.eye_yaw_limit = full.params.eye_yaw_limit = 5.0f * kDeg;
-    if (change == 3) dt = 1.0f / 30.0f;
+    if (change % 4 == 0) yaw = 20.0f * kDeg;
+    if (change % 4 == 1) target = false;
+    if (change % 4 == 2) skip.params.eye_yaw_limit = full.params.eye_yaw_limit = 5.0f * kDeg;
+    if (change % 4 == 3) dt = 1.0f / 30.0f;
     for (int f = 0; f < 120; ++f) {
       const GazeOutput a = skip.Step(dt, yaw, 5.0f * kDeg, target);
       const GazeOutput b = full.Step(dt, yaw, 5.0f * kDeg, target);

@@ -273,7 +273,7 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
 
   // 3. Eyes, head and neck share the shift, each within its speed limit.
   animation::GazeJob{dt, &s.gaze, Slice(gaze_drives_, first, count), Slice(gaze_, first, count),
-                     Slice(gaze_out_, first, count)}
+                     Slice(gaze_out_, first, count), /*outputs_kept=*/true}
       .Run();
 
   // 4. The pose: neck and head from the job (with their scaled idle noise), each eye aimed

@@ -144,6 +144,10 @@ struct GazeJob {
   std::span<const GazeDrives> drives;  ///< One per state.
   std::span<GazeState> states;
   std::span<GazeOutput> outputs;  ///< One per state.
+  /// `outputs` hold what the last Run wrote for these states (the caller keeps them, as
+  /// the states): a gaze at rest then leaves its output as it is instead of writing the
+  /// same values again (a line left clean is not written back to memory).
+  bool outputs_kept = false;
 
   bool Validate() const;
   /// Returns false (and does nothing) when Validate() fails. Never allocates or throws.
