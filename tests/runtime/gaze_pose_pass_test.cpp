@@ -15,13 +15,24 @@
 namespace enliven::test {
 namespace {
 
+using runtime::GazeEyeBlock;
 using runtime::GazePoseBlock;
 using runtime::GazePoseConstants;
 using runtime::kGazeBlock;
 
+// A block and its eyes.
+struct Block {
+  GazePoseBlock b{};
+  GazeEyeBlock e{};
+};
+
+bool RunOn(int width, Block& x, const GazePoseConstants& c) {
+  return runtime::RunGazePosePassOn(width, x.b, x.e, c);
+}
+
 // A block of plausible characters: some with bone frames (imported rigs), some without
 // neck or head bones, some tracking a target, eyes wherever they were.
-GazePoseBlock RandomBlock(std::mt19937& rng) {
+Block RandomBlock(std::mt19937& rng) {
   std::uniform_real_distribution<float> angle(-1.2f, 1.2f), small(-0.05f, 0.05f),
       unit(-1.0f, 1.0f), pos(-0.2f, 0.2f), dist(0.05f, 4.0f), frac(0.0f, 1.0f);
   auto quat = [&](float* w, float* x, float* y, float* z) {
@@ -33,7 +44,9 @@ GazePoseBlock RandomBlock(std::mt19937& rng) {
     n = std::sqrt(n);
     *w = q[0] / n, *x = q[1] / n, *y = q[2] / n, *z = q[3] / n;
   };
-  GazePoseBlock b{};
+  Block x;
+  GazePoseBlock& b = x.b;
+  GazeEyeBlock& eyes = x.e;
   for (int l = 0; l < kGazeBlock; ++l) {
     b.neck_yaw[l] = angle(rng), b.neck_pitch[l] = 0.5f * angle(rng);
     b.head_yaw[l] = angle(rng), b.head_pitch[l] = 0.5f * angle(rng);
@@ -56,14 +69,15 @@ GazePoseBlock RandomBlock(std::mt19937& rng) {
       quat(&b.frame[j][0][l], &b.frame[j][1][l], &b.frame[j][2][l], &b.frame[j][3][l]);
     b.half_ipd[l] = 0.03f + 0.01f * frac(rng);
     b.goal_distance[l] = dist(rng);
-    b.vergence[l] = 0.3f * frac(rng);
-    for (int e = 0; e < 2; ++e) b.eye_yaw[e][l] = 0.6f * unit(rng), b.eye_pitch[e][l] = 0.4f * unit(rng);
+    eyes.vergence[l] = 0.3f * frac(rng);
+    for (int e = 0; e < 2; ++e)
+      eyes.eye_yaw[e][l] = 0.6f * unit(rng), eyes.eye_pitch[e][l] = 0.4f * unit(rng);
     b.neck_bound[l] = rng() % 4 != 0, b.head_bound[l] = rng() % 4 != 0;
     b.eye_bones[l] = rng() % 2, b.plain[l] = rng() % 2, b.can_be_on_target[l] = rng() % 2;
   }
   // A lane with no vergence yet: the fixation falls back on the goal distance.
-  b.vergence[1] = 0.0f;
-  return b;
+  eyes.vergence[1] = 0.0f;
+  return x;
 }
 
 GazePoseConstants Constants() {
@@ -79,18 +93,18 @@ GazePoseConstants Constants() {
 }
 
 // Every result and state column, compared as bits.
-void ExpectSameBits(const GazePoseBlock& a, const GazePoseBlock& b, int width) {
+void ExpectSameBits(const Block& a, const Block& b, int width) {
 #define ENLIVEN_SAME(field) \
   EXPECT_EQ(std::memcmp(a.field, b.field, sizeof(a.field)), 0) << #field << " at width " << width
-  ENLIVEN_SAME(rotation);
-  ENLIVEN_SAME(lid_down);
-  ENLIVEN_SAME(lid_up);
-  ENLIVEN_SAME(direction);
-  ENLIVEN_SAME(eye_mid_now);
-  ENLIVEN_SAME(on_target);
-  ENLIVEN_SAME(vergence);
-  ENLIVEN_SAME(eye_yaw);
-  ENLIVEN_SAME(eye_pitch);
+  ENLIVEN_SAME(b.rotation);
+  ENLIVEN_SAME(e.lid_down);
+  ENLIVEN_SAME(e.lid_up);
+  ENLIVEN_SAME(e.direction);
+  ENLIVEN_SAME(e.eye_mid_now);
+  ENLIVEN_SAME(b.on_target);
+  ENLIVEN_SAME(e.vergence);
+  ENLIVEN_SAME(e.eye_yaw);
+  ENLIVEN_SAME(e.eye_pitch);
 #undef ENLIVEN_SAME
 }
 
@@ -98,21 +112,21 @@ TEST(GazePosePass, EveryLaneWidthGivesTheSameBits) {
   std::mt19937 rng(20261222);
   int widths_run = 0, on_target = 0, limited = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    const GazePoseBlock input = RandomBlock(rng);
+    const Block input = RandomBlock(rng);
     GazePoseConstants c = Constants();
     c.any_frames = trial % 3 != 0;  // blocks of plain rigs skip the conjugations
-    GazePoseBlock one = input;
-    ASSERT_TRUE(runtime::RunGazePosePassOn(1, one, c));
+    Block one = input;
+    ASSERT_TRUE(RunOn(1, one, c));
     for (int l = 0; l < kGazeBlock; ++l) {
-      on_target += one.on_target[l] != 0.0f;
+      on_target += one.b.on_target[l] != 0.0f;
       for (int e = 0; e < 2; ++e)
-        limited += std::fabs(one.eye_yaw[e][l] - input.eye_yaw[e][l]) > 0.0f &&
-                   std::hypot(one.eye_yaw[e][l] - input.eye_yaw[e][l],
-                              one.eye_pitch[e][l] - input.eye_pitch[e][l]) > 0.2499f;
+        limited += std::fabs(one.e.eye_yaw[e][l] - input.e.eye_yaw[e][l]) > 0.0f &&
+                   std::hypot(one.e.eye_yaw[e][l] - input.e.eye_yaw[e][l],
+                              one.e.eye_pitch[e][l] - input.e.eye_pitch[e][l]) > 0.2499f;
     }
     for (int width : {4, 8}) {
-      GazePoseBlock wide = input;
-      if (!runtime::RunGazePosePassOn(width, wide, c)) continue;
+      Block wide = input;
+      if (!RunOn(width, wide, c)) continue;
       ++widths_run;
       ExpectSameBits(one, wide, width);
       if (HasFailure()) return;
@@ -126,14 +140,14 @@ TEST(GazePosePass, EveryLaneWidthGivesTheSameBits) {
 
 TEST(GazePosePass, TheDispatchedPassIsOneOfTheWidths) {
   std::mt19937 rng(7);
-  const GazePoseBlock input = RandomBlock(rng);
+  const Block input = RandomBlock(rng);
   const GazePoseConstants c = Constants();
-  GazePoseBlock dispatched = input, one = input;
-  runtime::RunGazePosePass(dispatched, c);
-  ASSERT_TRUE(runtime::RunGazePosePassOn(1, one, c));
+  Block dispatched = input, one = input;
+  runtime::RunGazePosePass(dispatched.b, dispatched.e, c);
+  ASSERT_TRUE(RunOn(1, one, c));
   ExpectSameBits(one, dispatched, 0);
   // And the pass did something: every lane's neck offset moved off the input's zeros.
-  for (int l = 0; l < kGazeBlock; ++l) EXPECT_NE(dispatched.rotation[0][0][l], 0.0f) << l;
+  for (int l = 0; l < kGazeBlock; ++l) EXPECT_NE(dispatched.b.rotation[0][0][l], 0.0f) << l;
 }
 
 }  // namespace

@@ -521,13 +521,12 @@ void CharacterPool::WriteFace(uint32_t i, bool base) {
   // The lids rest where mood and gaze put them (each lowers them independently); a blink
   // closes the rest of the way, attenuated by expressions that already close the eyes
   // (VRM's overrideBlink "blend"), and never past 1.
-  const GazeFrame& g = gaze_.frame(i);
   const float baseline = po.Drive(mood::ProfileDrive::kEyelidBaseline);
   const float blink[2] = {blink_left_[i], blink_right_[i]};
   const MorphChannel lids[2] = {MorphChannel::kEyeBlinkLeft, MorphChannel::kEyeBlinkRight};
   for (int e = 0; e < 2; ++e) {
     const float mood_lid = std::max(baseline, po.face[static_cast<int>(lids[e])]);
-    const float lid = 1.0f - (1.0f - g.lid_down[e]) * (1.0f - mood_lid);
+    const float lid = 1.0f - (1.0f - gaze_.lid_down(i, e)) * (1.0f - mood_lid);
     w[index(lids[e])] = lid + (1.0f - lid) * blink[e] * (1.0f - po.blink_suppression[e]);
   }
   gaze_.WriteMorphs(i, rig.gaze, po, w);
@@ -545,10 +544,9 @@ void CharacterPool::RunRetarget(uint32_t i) {
   src[kSourcePleasure] = a.effective_pleasure;
   src[kSourceArousal] = a.effective_arousal;
   src[kSourceDominance] = a.effective_dominance;
-  const GazeFrame& g = gaze_.frame(i);
   constexpr float kToDeg = 57.29577951308232f;
-  src[kSourceGazeYawDeg] = 0.5f * (g.eye_yaw[0] + g.eye_yaw[1]) * kToDeg;
-  src[kSourceGazePitchDeg] = 0.5f * (g.eye_pitch[0] + g.eye_pitch[1]) * kToDeg;
+  src[kSourceGazeYawDeg] = 0.5f * (gaze_.eye_yaw(i, 0) + gaze_.eye_yaw(i, 1)) * kToDeg;
+  src[kSourceGazePitchDeg] = 0.5f * (gaze_.eye_pitch(i, 0) + gaze_.eye_pitch(i, 1)) * kToDeg;
   const float left = src[kSourceChannel + static_cast<int>(animation::MorphChannel::kEyeBlinkLeft)];
   const float right = src[kSourceChannel + static_cast<int>(animation::MorphChannel::kEyeBlinkRight)];
   const float both = std::min(left, right);

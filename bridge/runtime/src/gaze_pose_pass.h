@@ -16,11 +16,10 @@
 
 #include "enliven/animation/fast_trig.h"
 #include "enliven/animation/simd_lanes.h"
+#include "enliven/runtime/gaze_eyes.h"
 #include "lane_math.h"
 
 namespace enliven::runtime {
-
-inline constexpr int kGazeBlock = 8;
 
 /// One block's columns (lane l is the block's l-th character).
 struct alignas(32) GazePoseBlock {
@@ -37,15 +36,11 @@ struct alignas(32) GazePoseBlock {
   float target_p[3][W];    ///< The target in P (lanes that can be on target).
   float frame[4][4][W];    ///< Per joint w x y z (read only for lanes that are not plain).
   uint8_t neck_bound[W], head_bound[W], eye_bones[W], plain[W], can_be_on_target[W];
-  // State, read and written.
-  float vergence[W];
-  float eye_yaw[2][W], eye_pitch[2][W];
   // Results.
   float rotation[4][4][W];  ///< Bone-local offsets per joint (gaze_binding.h), w x y z.
-  float lid_down[2][W], lid_up[2][W];
-  float direction[3][W], eye_mid_now[3][W];
   float on_target[W];  ///< 1 when the gaze is on the target, else 0.
 };
+
 
 /// The settings the pass reads, the same for every lane.
 struct GazePoseConstants {
@@ -57,14 +52,15 @@ struct GazePoseConstants {
   uint8_t any_frames;   ///< Some lane is not plain: the frame conjugations are needed.
 };
 
-/// Runs the pass on all 8 lanes of `b` with the widest lanes this CPU has (the AVX2 build
-/// when there is one and the CPU supports it, else SSE2, else one lane at a time; the
-/// environment variable ENLIVEN_SIMD=sse2 keeps SSE2). Every width gives the same bits.
-void RunGazePosePass(GazePoseBlock& b, const GazePoseConstants& c);
+/// Runs the pass on all 8 lanes of `b` and their eyes `e` with the widest lanes this CPU
+/// has (the AVX2 build when there is one and the CPU supports it, else SSE2, else one lane
+/// at a time; the environment variable ENLIVEN_SIMD=sse2 keeps SSE2). Every width gives
+/// the same bits.
+void RunGazePosePass(GazePoseBlock& b, GazeEyeBlock& e, const GazePoseConstants& c);
 
 /// The same on lanes of one width: 1 (plain floats), 4 (SSE2) or 8 (AVX2), for the tests
 /// that compare them. False, and nothing done, when this build or CPU lacks that width.
-bool RunGazePosePassOn(int width, GazePoseBlock& b, const GazePoseConstants& c);
+bool RunGazePosePassOn(int width, GazePoseBlock& b, GazeEyeBlock& e, const GazePoseConstants& c);
 
 namespace gaze_pass {
 
@@ -98,7 +94,7 @@ void Store4(const Q<L>& q, float (&a)[4][kGazeBlock], int o) {
 /// Lanes [o, o + L::kWidth) of the block. The steps and their order are GazeStage::Run's
 /// scalar pass, which this replaced (see the comments there for why each is done).
 template <class L>
-void Lanes(GazePoseBlock& b, const GazePoseConstants& c, int o) {
+void Lanes(GazePoseBlock& b, GazeEyeBlock& eyes, const GazePoseConstants& c, int o) {
   using M = typename L::Mask;
   const auto k = [](float v) { return L::Set(v); };
   const M plain = L::MaskFrom(b.plain + o);
@@ -141,9 +137,9 @@ void Lanes(GazePoseBlock& b, const GazePoseConstants& c, int o) {
   const L half_ipd = L::Load(b.half_ipd + o);
   const L goal_distance = L::Load(b.goal_distance + o);
   const L goal_vergence = k(2.0f) * Atan2Fast(half_ipd, goal_distance);
-  L vergence = L::Load(b.vergence + o);
+  L vergence = L::Load(eyes.vergence + o);
   vergence = vergence + Clamp(goal_vergence - vergence, k(-c.vergence_step), k(c.vergence_step));
-  vergence.Store(b.vergence + o);
+  vergence.Store(eyes.vergence + o);
   const L fixation =
       Select(vergence > k(1e-6f), half_ipd / TanSmall(k(0.5f) * vergence), goal_distance);
   const V3<L> gaze_p = YawPitchDirection(L::Load(b.gaze_yaw + o), L::Load(b.gaze_pitch + o),
@@ -168,27 +164,27 @@ void Lanes(GazePoseBlock& b, const GazePoseConstants& c, int o) {
     const L x = Dot(v, side), y = Dot(v, up), z = Dot(v, forward);
     L yaw = Clamp(Atan2Fast(x, z), neg_range, range);
     L pitch = Clamp(Atan2Fast(y, Sqrt(x * x + z * z)), neg_range, range);
-    const L prev_yaw = L::Load(b.eye_yaw[e] + o), prev_pitch = L::Load(b.eye_pitch[e] + o);
+    const L prev_yaw = L::Load(eyes.eye_yaw[e] + o), prev_pitch = L::Load(eyes.eye_pitch[e] + o);
     const L dy = yaw - prev_yaw, dp = pitch - prev_pitch;
     const L moved = Sqrt(dy * dy + dp * dp);
     const M too_far = moved > max_step;
     const L keep = max_step / moved;
     yaw = Select(too_far, prev_yaw + keep * dy, yaw);
     pitch = Select(too_far, prev_pitch + keep * dp, pitch);
-    yaw.Store(b.eye_yaw[e] + o);
-    pitch.Store(b.eye_pitch[e] + o);
+    yaw.Store(eyes.eye_yaw[e] + o);
+    pitch.Store(eyes.eye_pitch[e] + o);
     const Q<L> eye_rot = YawPitchRotation(yaw, pitch, up, side);
     looked = Add(looked, Rotate(head_total, Rotate(eye_rot, forward)));
     Store4(Select<L>(eye_bones, to_bone(2 + e, eye_rot), identity), b.rotation[2 + e], o);
     (k(c.lid_follow_down) * Clamp(-pitch / k(c.eye_pitch_down_limit), k(0.0f), k(1.0f)))
-        .Store(b.lid_down[e] + o);
+        .Store(eyes.lid_down[e] + o);
     (k(c.lid_follow_up) * Clamp(pitch / k(c.eye_pitch_up_limit), k(0.0f), k(1.0f)))
-        .Store(b.lid_up[e] + o);
+        .Store(eyes.lid_up[e] + o);
   }
   // glm::normalize: v * (1 / sqrt(dot(v, v))).
   const V3<L> direction = Scale(k(1.0f) / Sqrt(Dot(looked, looked)), looked);
-  Store3(direction, b.direction, o);
-  Store3(eye_mid, b.eye_mid_now, o);
+  Store3(direction, eyes.direction, o);
+  Store3(eye_mid, eyes.eye_mid_now, o);
   const V3<L> to_target = Sub(Load3<L>(b.target_p, o), eye_mid);
   const V3<L> to_target_unit = Scale(k(1.0f) / Sqrt(Dot(to_target, to_target)), to_target);
   const M on = And(L::MaskFrom(b.can_be_on_target + o),
@@ -197,8 +193,8 @@ void Lanes(GazePoseBlock& b, const GazePoseConstants& c, int o) {
 }
 
 template <class L>
-void Block(GazePoseBlock& b, const GazePoseConstants& c) {
-  for (int o = 0; o < kGazeBlock; o += L::kWidth) Lanes<L>(b, c, o);
+void Block(GazePoseBlock& b, GazeEyeBlock& e, const GazePoseConstants& c) {
+  for (int o = 0; o < kGazeBlock; o += L::kWidth) Lanes<L>(b, e, c, o);
 }
 
 }  // namespace gaze_pass

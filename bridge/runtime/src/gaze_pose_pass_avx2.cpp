@@ -7,8 +7,8 @@
 
 namespace enliven::runtime {
 
-void RunGazePosePassAvx2(GazePoseBlock& b, const GazePoseConstants& c) {
-  gaze_pass::Block<simd::F8>(b, c);
+void RunGazePosePassAvx2(GazePoseBlock& b, GazeEyeBlock& e, const GazePoseConstants& c) {
+  gaze_pass::Block<simd::F8>(b, e, c);
 }
 
 }  // namespace enliven::runtime

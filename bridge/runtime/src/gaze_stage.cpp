@@ -41,6 +41,22 @@ void Remove(V& v, uint32_t i) {
   v.pop_back();
 }
 
+// Lane a of `from` into lane b of `to`.
+void CopyEyeLane(const GazeEyeBlock& from, int a, GazeEyeBlock& to, int b) {
+  to.vergence[b] = from.vergence[a];
+  for (int k = 0; k < 2; ++k) {
+    to.eye_yaw[k][b] = from.eye_yaw[k][a];
+    to.eye_pitch[k][b] = from.eye_pitch[k][a];
+    to.lid_down[k][b] = from.lid_down[k][a];
+    to.lid_up[k][b] = from.lid_up[k][a];
+  }
+  for (int c = 0; c < 3; ++c) {
+    to.direction[c][b] = from.direction[c][a];
+    to.eye_mid_now[c][b] = from.eye_mid_now[c][a];
+  }
+  to.time_on_target[b] = from.time_on_target[a];
+}
+
 // The character's facing carried into P: forward, up and side (= up x forward).
 struct Axes {
   glm::vec3 forward, up, side;
@@ -113,10 +129,10 @@ GazeStage::GazeStage(const Hooks* h)
       gaze_(HookAllocator<animation::GazeState>(h)),
       gaze_out_(HookAllocator<animation::GazeOutput>(h)),
       rng_(HookAllocator<animation::Random>(h)),
-      vergence_(HookAllocator<float>(h)),
       blink_armed_(HookAllocator<uint8_t>(h)),
       bout_end_(HookAllocator<double>(h)),
-      frame_(HookAllocator<GazeFrame>(h)) {
+      frame_(HookAllocator<Flags>(h)),
+      eyes_(HookAllocator<GazeEyeBlock>(h)) {
   settings_.Derive();
 }
 
@@ -132,10 +148,10 @@ void GazeStage::Reserve(uint32_t n) {
   gaze_.reserve(n);
   gaze_out_.reserve(n);
   rng_.reserve(n);
-  vergence_.reserve(n);
   blink_armed_.reserve(n);
   bout_end_.reserve(n);
   frame_.reserve(n);
+  eyes_.reserve((n + kGazeBlock - 1) / kGazeBlock);
 }
 
 void GazeStage::Push(uint64_t seed) {
@@ -151,13 +167,38 @@ void GazeStage::Push(uint64_t seed) {
   gaze_out_.push_back(animation::GazeOutput{});
   // Stream 0x6A2E: the gaze stage's own draws (saccades are 0x5ACC, blinks 0xB1).
   rng_.push_back(animation::Random::Make(seed, 0x6A2E));
-  vergence_.push_back(0.0f);
   blink_armed_.push_back(1);
   bout_end_.push_back(-1.0);
-  frame_.push_back(GazeFrame{});
+  frame_.push_back(Flags{});
+  // The new character's lane, at GazeFrame's defaults (a block's lanes past the last
+  // character hold whatever a removed one left).
+  const auto i = static_cast<uint32_t>(frame_.size() - 1);
+  if (i % kGazeBlock == 0) eyes_.push_back(GazeEyeBlock{});
+  const GazeFrame rest;
+  GazeEyeBlock& e = eye_block(i);
+  const int l = static_cast<int>(i % kGazeBlock);
+  e.vergence[l] = 0.0f;
+  for (int k = 0; k < 2; ++k) {
+    e.eye_yaw[k][l] = rest.eye_yaw[k];
+    e.eye_pitch[k][l] = rest.eye_pitch[k];
+    e.lid_down[k][l] = rest.lid_down[k];
+    e.lid_up[k][l] = rest.lid_up[k];
+  }
+  for (int c = 0; c < 3; ++c) {
+    e.direction[c][l] = rest.direction_p[c];
+    e.eye_mid_now[c][l] = rest.eye_mid_p[c];
+  }
+  e.time_on_target[l] = rest.time_on_target;
 }
 
 void GazeStage::SwapRemove(uint32_t i) {
+  // The last character's eyes into lane i, then the last block goes if it is empty.
+  const auto last = static_cast<uint32_t>(frame_.size() - 1);
+  if (i != last) {
+    CopyEyeLane(eye_block(last), static_cast<int>(last % kGazeBlock), eye_block(i),
+                static_cast<int>(i % kGazeBlock));
+  }
+  if (last % kGazeBlock == 0) eyes_.pop_back();
   Remove(input_, i);
   Remove(saccade_drives_, i);
   Remove(saccade_, i);
@@ -169,7 +210,6 @@ void GazeStage::SwapRemove(uint32_t i) {
   Remove(gaze_, i);
   Remove(gaze_out_, i);
   Remove(rng_, i);
-  Remove(vergence_, i);
   Remove(blink_armed_, i);
   Remove(bout_end_, i);
   Remove(frame_, i);
@@ -196,7 +236,7 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
   //    conversation nothing is rewritten (a line left clean is not written back).
   for (uint32_t i = first; i < first + count; ++i) {
     const GazeInput& in = input_[i];
-    GazeFrame& f = frame_[i];
+    Flags& f = frame_[i];
     double& end = bout_end_[i];
     if (!in.has_target || in.conversation == 0) {
       if (end >= 0.0) end = -1.0;
@@ -299,7 +339,7 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
     const GazeBinding& g = pose.rig->gaze;
     const animation::GazeOutput& o = gaze_out_[i];
     const animation::IdleNoiseOutput& n = noise[i];
-    GazeFrame& f = frame_[i];
+    Flags& f = frame_[i];
     GazePoseBlock& b = block;
     b.neck_yaw[l] = o.neck_yaw;
     b.neck_pitch[l] = o.neck_pitch;
@@ -363,19 +403,13 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
     f.eye_bones = (eye_mode & 1) ? 1 : 0;
     f.eye_morphs = (eye_mode & 2) ? 1 : 0;
     b.eye_bones[l] = f.eye_bones;
-    b.vergence[l] = vergence_[i];
-    for (int e = 0; e < 2; ++e) {
-      b.eye_yaw[e][l] = f.eye_yaw[e];
-      b.eye_pitch[e][l] = f.eye_pitch[e];
-    }
   };
-  // Lane l's results into its character's pose, state and frame.
+  // Lane l's results into its character's pose and time on target.
   auto scatter = [&](int l) {
     const uint32_t i = lane_of[l];
     const GazePoseBlock& b = block;
     PoseBuffers& pose = poses[i];
     const GazeBinding& g = pose.rig->gaze;
-    GazeFrame& f = frame_[i];
     auto quat = [&](int j) {
       return glm::quat(b.rotation[j][0][l], b.rotation[j][1][l], b.rotation[j][2][l],
                        b.rotation[j][3][l]);
@@ -385,27 +419,38 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
     pose.rotations[g.slot[kGazeHead]] = quat(kGazeHead);
     pose.rotations[g.slot[kGazeLeftEye]] = quat(kGazeLeftEye);
     pose.rotations[g.slot[kGazeRightEye]] = quat(kGazeRightEye);
-    vergence_[i] = b.vergence[l];
-    for (int e = 0; e < 2; ++e) {
-      f.eye_yaw[e] = b.eye_yaw[e][l];
-      f.eye_pitch[e] = b.eye_pitch[e][l];
-      f.lid_down[e] = b.lid_down[e][l];
-      f.lid_up[e] = b.lid_up[e][l];
-    }
-    f.direction_p = glm::vec3(b.direction[0][l], b.direction[1][l], b.direction[2][l]);
-    f.eye_mid_p = glm::vec3(b.eye_mid_now[0][l], b.eye_mid_now[1][l], b.eye_mid_now[2][l]);
-    f.time_on_target = b.on_target[l] != 0.0f ? f.time_on_target + dt : 0.0f;
+    float& t = eye_block(i).time_on_target[i % kGazeBlock];
+    t = b.on_target[l] != 0.0f ? t + dt : 0.0f;
   };
+  GazeEyeBlock loose;  // the eyes of a block that is not one of the columns' blocks
   auto run_block = [&]() {
     // Idle lanes repeat the first character: their results are dropped.
     for (int l = lanes; l < kGazeBlock; ++l) gather(lane_of[0], l);
-    RunGazePosePass(block, pc);
+    // Eight neighbours that make up one block of the eye columns (the usual case: a
+    // crowd on screen) run the pass on that block in place; other lanes (a range that
+    // starts mid-block, characters off screen in between) carry their eyes in and out.
+    // (lane_of rises, so 8 lanes spanning 7 are consecutive.)
+    const uint32_t base = lane_of[0];
+    const bool in_place = lanes == kGazeBlock && base % kGazeBlock == 0 &&
+                          lane_of[kGazeBlock - 1] == base + kGazeBlock - 1;
+    auto lane = [&](int l) { return static_cast<int>(lane_of[l < lanes ? l : 0] % kGazeBlock); };
+    if (!in_place)
+      for (int l = 0; l < kGazeBlock; ++l)
+        CopyEyeLane(eye_block(lane_of[l < lanes ? l : 0]), lane(l), loose, l);
+    RunGazePosePass(block, in_place ? eye_block(base) : loose, pc);
+    if (!in_place)
+      for (int l = 0; l < lanes; ++l) {
+        // (The pass does not touch time_on_target: the copy back keeps the column's.)
+        const float t = eye_block(lane_of[l]).time_on_target[lane(l)];
+        CopyEyeLane(loose, l, eye_block(lane_of[l]), lane(l));
+        eye_block(lane_of[l]).time_on_target[lane(l)] = t;
+      }
     for (int l = 0; l < lanes; ++l) scatter(l);
     lanes = 0;
     pc.any_frames = 0;
   };
   for (uint32_t i = first; i < first + count; ++i) {
-    GazeFrame& f = frame_[i];
+    Flags& f = frame_[i];
     f.tracking = tracker_[i].influence;
     f.reachable = input_[i].has_target && solution_[i].reachable ? 1 : 0;
     // Off screen only the state moves on: the shift blinks below (they are part of the
@@ -441,15 +486,17 @@ glm::mat4 GazeStage::ChainParentWorld(uint32_t i, const PoseBuffers& pose) const
 
 void GazeStage::WriteMorphs(uint32_t i, const GazeBinding& g, const mood::ProfileOutput& face,
                             float* w) const {
-  const GazeFrame& f = frame_[i];
+  const GazeEyeBlock& eyes = eye_block(i);
+  const auto l = i % kGazeBlock;
   const GazeSettings& s = settings_;
   auto ramp = [](float x) { return std::clamp(x, 0.0f, 1.0f); };
   for (int e = 0; e < 2; ++e) {
     // The left eye (e = 0) looks out towards +yaw, the right eye towards -yaw.
-    const float out_yaw = e == 0 ? f.eye_yaw[e] : -f.eye_yaw[e];
-    if (f.eye_morphs) {
-      w[g.morph[kLookUpLeft + e]] = ramp(f.eye_pitch[e] / s.morph_up_range);
-      w[g.morph[kLookDownLeft + e]] = ramp(-f.eye_pitch[e] / s.morph_down_range);
+    const float yaw = eyes.eye_yaw[e][l], pitch = eyes.eye_pitch[e][l];
+    const float out_yaw = e == 0 ? yaw : -yaw;
+    if (frame_[i].eye_morphs) {
+      w[g.morph[kLookUpLeft + e]] = ramp(pitch / s.morph_up_range);
+      w[g.morph[kLookDownLeft + e]] = ramp(-pitch / s.morph_down_range);
       w[g.morph[kLookOutLeft + e]] = ramp(out_yaw / s.morph_yaw_range);
       w[g.morph[kLookInLeft + e]] = ramp(-out_yaw / s.morph_yaw_range);
     } else {  // the eyes are bones: no division for four zeros
@@ -460,8 +507,32 @@ void GazeStage::WriteMorphs(uint32_t i, const GazeBinding& g, const mood::Profil
     }
     const auto wide = static_cast<int>(e == 0 ? animation::MorphChannel::kEyeWideLeft
                                               : animation::MorphChannel::kEyeWideRight);
-    w[g.morph[kEyeWideLeft + e]] = std::min(face.face[wide] + f.lid_up[e], 1.0f);
+    w[g.morph[kEyeWideLeft + e]] = std::min(face.face[wide] + eyes.lid_up[e][l], 1.0f);
   }
+}
+
+GazeFrame GazeStage::frame(uint32_t i) const {
+  const GazeEyeBlock& eyes = eye_block(i);
+  const auto l = i % kGazeBlock;
+  const Flags& f = frame_[i];
+  GazeFrame out;
+  for (int e = 0; e < 2; ++e) {
+    out.eye_yaw[e] = eyes.eye_yaw[e][l];
+    out.eye_pitch[e] = eyes.eye_pitch[e][l];
+    out.lid_down[e] = eyes.lid_down[e][l];
+    out.lid_up[e] = eyes.lid_up[e][l];
+  }
+  for (int c = 0; c < 3; ++c) {
+    out.direction_p[c] = eyes.direction[c][l];
+    out.eye_mid_p[c] = eyes.eye_mid_now[c][l];
+  }
+  out.tracking = f.tracking;
+  out.time_on_target = eyes.time_on_target[l];
+  out.reachable = f.reachable;
+  out.averting = f.averting;
+  out.eye_bones = f.eye_bones;
+  out.eye_morphs = f.eye_morphs;
+  return out;
 }
 
 }  // namespace enliven::runtime

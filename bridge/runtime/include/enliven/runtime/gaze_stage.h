@@ -32,6 +32,7 @@
 #include "enliven/runtime/allocator.h"
 #include "enliven/runtime/body_pose.h"
 #include "enliven/runtime/gaze_binding.h"
+#include "enliven/runtime/gaze_eyes.h"
 
 namespace enliven::runtime {
 
@@ -115,7 +116,7 @@ struct GazeInput {
   EyeOutput eye_output = EyeOutput::kAuto;
 };
 
-/// Results of the last frame, for the pose pass and the queries.
+/// Results of the last frame, for the queries (GazeStage::frame).
 struct GazeFrame {
   std::array<float, 2> eye_yaw{};  ///< Per eye, in the head (+ = the character's left).
   std::array<float, 2> eye_pitch{};
@@ -147,7 +148,13 @@ class GazeStage {
   GazeInput& input(uint32_t i) { return input_[i]; }
   const GazeInput& input(uint32_t i) const { return input_[i]; }
   animation::SaccadeDrives& wander(uint32_t i) { return saccade_drives_[i]; }
-  const GazeFrame& frame(uint32_t i) const { return frame_[i]; }
+  /// Character i's last frame (its eyes come from their columns).
+  GazeFrame frame(uint32_t i) const;
+  /// Parts of it, read where the face is written: eye e's yaw and pitch in the head and
+  /// its lid's eyeBlink share.
+  float eye_yaw(uint32_t i, int e) const { return eye_block(i).eye_yaw[e][i % kGazeBlock]; }
+  float eye_pitch(uint32_t i, int e) const { return eye_block(i).eye_pitch[e][i % kGazeBlock]; }
+  float lid_down(uint32_t i, int e) const { return eye_block(i).lid_down[e][i % kGazeBlock]; }
   const animation::GazeOutput& joints(uint32_t i) const { return gaze_out_[i]; }
   const animation::SaccadeOutput& saccades(uint32_t i) const { return saccade_out_[i]; }
 
@@ -176,6 +183,17 @@ class GazeStage {
                 std::span<const animation::IdleNoiseOutput> noise,
                 std::span<uint8_t> blink_requests, std::span<const uint8_t> lods);
   void TriggerShiftBlink(uint32_t i, uint8_t& blink_request);
+  /// Character i's lane of the eye columns.
+  GazeEyeBlock& eye_block(uint32_t i) { return eyes_[i / kGazeBlock]; }
+  const GazeEyeBlock& eye_block(uint32_t i) const { return eyes_[i / kGazeBlock]; }
+  /// What the stage keeps of a frame per character besides its eyes.
+  struct Flags {
+    float tracking = 0.0f;   ///< GazeFrame::tracking, and so on.
+    uint8_t reachable = 0;
+    uint8_t averting = 0;
+    uint8_t eye_bones = 0;
+    uint8_t eye_morphs = 0;
+  };
 
   GazeSettings settings_;
   Vec<GazeInput> input_;
@@ -189,11 +207,11 @@ class GazeStage {
   Vec<animation::GazeState> gaze_;
   Vec<animation::GazeOutput> gaze_out_;
   Vec<animation::Random> rng_;  ///< Draws for gaze-triggered blinks.
-  Vec<float> vergence_;         ///< Current vergence angle, rad.
   Vec<uint8_t> blink_armed_;    ///< A shift over the threshold may trigger a blink.
   /// When the conversational bout ends, on the saccade controller's clock; < 0: none.
   Vec<double> bout_end_;
-  Vec<GazeFrame> frame_;
+  Vec<Flags> frame_;
+  Vec<GazeEyeBlock> eyes_;  ///< Character i in lane i % kGazeBlock of block i / kGazeBlock.
 };
 
 }  // namespace enliven::runtime
