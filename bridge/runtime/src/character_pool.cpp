@@ -73,6 +73,7 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
       expression_set_(HookAllocator<uint32_t>(hooks)),
       pose_serial_(HookAllocator<uint32_t>(hooks)),
       face_stale_(HookAllocator<uint8_t>(hooks)),
+      riders_(HookAllocator<FaceRiders>(hooks)),
       lod_(HookAllocator<uint8_t>(hooks)),
       shift_blink_(HookAllocator<uint8_t>(hooks)),
       pose_(HookAllocator<PoseBuffers>(hooks)),
@@ -111,6 +112,7 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
   expression_set_.reserve(capacity_);
   pose_serial_.reserve(capacity_);
   face_stale_.reserve(capacity_);
+  riders_.reserve(capacity_);
   lod_.reserve(capacity_);
   shift_blink_.reserve(capacity_);
   pose_.reserve(capacity_);
@@ -181,7 +183,8 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   time_.push_back(0.0);
   expression_set_.push_back(0);
   pose_serial_.push_back(1);  // never 0 (pose_serial)
-  face_stale_.push_back(1);
+  face_stale_.push_back(1);  // (the first face stage fills riders_ too)
+  riders_.push_back(FaceRiders{});
   lod_.push_back(static_cast<uint8_t>(Lod::kFull));
   shift_blink_.push_back(0);
   pose_.push_back(std::move(pose));
@@ -224,6 +227,7 @@ void CharacterPool::Destroy(uint32_t dense) {
   SwapRemove(expression_set_, dense);
   SwapRemove(pose_serial_, dense);
   SwapRemove(face_stale_, dense);
+  SwapRemove(riders_, dense);
   SwapRemove(lod_, dense);
   SwapRemove(shift_blink_, dense);
   SwapRemove(pose_, dense);
@@ -502,34 +506,45 @@ void CharacterPool::WriteFace(uint32_t i, bool base) {
   float* w = weights_[i];
   const RigEntry& rig = *pose_[i].rig;
   const std::array<int32_t, animation::kMorphChannelCount>& at = rig.face_index;
-  const mood::ProfileOutput& po = mood_.output(i);
-  // Every weight the rest of this function writes is rewritten from `po` each frame, after
-  // the base: skipping the base when it is what it was leaves the same weights.
-  if (base)
+  FaceRiders& r = riders_[i];
+  // Every weight the rest of this function writes is rewritten from the riders each
+  // frame, after the base: skipping the base when it is what it was leaves the same
+  // weights. The riders are the profile output's, taken with the base.
+  if (base) {
+    const mood::ProfileOutput& po = mood_.output(i);
     for (int c = 0; c < animation::kMorphChannelCount; ++c) w[at[c]] = po.face[c];
+    r.brow_inner_up = po.Face(MorphChannel::kBrowInnerUp);
+    r.brow_down[0] = po.Face(MorphChannel::kBrowDownLeft);
+    r.brow_down[1] = po.Face(MorphChannel::kBrowDownRight);
+    r.smile[0] = po.Face(MorphChannel::kMouthSmileLeft);
+    r.smile[1] = po.Face(MorphChannel::kMouthSmileRight);
+    r.eye_blink[0] = po.Face(MorphChannel::kEyeBlinkLeft);
+    r.eye_blink[1] = po.Face(MorphChannel::kEyeBlinkRight);
+    r.eye_wide[0] = po.Face(MorphChannel::kEyeWideLeft);
+    r.eye_wide[1] = po.Face(MorphChannel::kEyeWideRight);
+    r.lid_baseline = po.Drive(mood::ProfileDrive::kEyelidBaseline);
+    r.blink_suppression[0] = po.blink_suppression[0];
+    r.blink_suppression[1] = po.blink_suppression[1];
+  }
   auto index = [&](MorphChannel c) { return at[static_cast<int>(c)]; };
-  auto add = [&](MorphChannel c, float v) {
-    const int32_t k = index(c);
-    w[k] = std::min(po.face[static_cast<int>(c)] + v, 1.0f);
-  };
+  auto add = [&](MorphChannel c, float mood, float v) { w[index(c)] = std::min(mood + v, 1.0f); };
   const animation::IdleNoiseOutput& n = noise_out_[i];
-  add(MorphChannel::kBrowInnerUp, n.brow_inner_up);
-  add(MorphChannel::kBrowDownLeft, n.brow_down_left);
-  add(MorphChannel::kBrowDownRight, n.brow_down_right);
-  add(MorphChannel::kMouthSmileLeft, n.mouth_smile_left);
-  add(MorphChannel::kMouthSmileRight, n.mouth_smile_right);
+  add(MorphChannel::kBrowInnerUp, r.brow_inner_up, n.brow_inner_up);
+  add(MorphChannel::kBrowDownLeft, r.brow_down[0], n.brow_down_left);
+  add(MorphChannel::kBrowDownRight, r.brow_down[1], n.brow_down_right);
+  add(MorphChannel::kMouthSmileLeft, r.smile[0], n.mouth_smile_left);
+  add(MorphChannel::kMouthSmileRight, r.smile[1], n.mouth_smile_right);
   // The lids rest where mood and gaze put them (each lowers them independently); a blink
   // closes the rest of the way, attenuated by expressions that already close the eyes
   // (VRM's overrideBlink "blend"), and never past 1.
-  const float baseline = po.Drive(mood::ProfileDrive::kEyelidBaseline);
   const float blink[2] = {blink_left_[i], blink_right_[i]};
   const MorphChannel lids[2] = {MorphChannel::kEyeBlinkLeft, MorphChannel::kEyeBlinkRight};
   for (int e = 0; e < 2; ++e) {
-    const float mood_lid = std::max(baseline, po.face[static_cast<int>(lids[e])]);
+    const float mood_lid = std::max(r.lid_baseline, r.eye_blink[e]);
     const float lid = 1.0f - (1.0f - gaze_.lid_down(i, e)) * (1.0f - mood_lid);
-    w[index(lids[e])] = lid + (1.0f - lid) * blink[e] * (1.0f - po.blink_suppression[e]);
+    w[index(lids[e])] = lid + (1.0f - lid) * blink[e] * (1.0f - r.blink_suppression[e]);
   }
-  gaze_.WriteMorphs(i, rig.gaze, po, w);
+  gaze_.WriteMorphs(i, rig.gaze, r.eye_wide, w);
 }
 
 void CharacterPool::RunRetarget(uint32_t i) {

@@ -484,7 +484,7 @@ glm::mat4 GazeStage::ChainParentWorld(uint32_t i, const PoseBuffers& pose) const
   return ChainParentWorldOf(input_[i], pose.rig->gaze, pose);
 }
 
-void GazeStage::WriteMorphs(uint32_t i, const GazeBinding& g, const mood::ProfileOutput& face,
+void GazeStage::WriteMorphs(uint32_t i, const GazeBinding& g, const float (&eye_wide)[2],
                             float* w) const {
   const GazeEyeBlock& eyes = eye_block(i);
   const auto l = i % kGazeBlock;
@@ -505,9 +505,7 @@ void GazeStage::WriteMorphs(uint32_t i, const GazeBinding& g, const mood::Profil
       w[g.morph[kLookOutLeft + e]] = 0.0f;
       w[g.morph[kLookInLeft + e]] = 0.0f;
     }
-    const auto wide = static_cast<int>(e == 0 ? animation::MorphChannel::kEyeWideLeft
-                                              : animation::MorphChannel::kEyeWideRight);
-    w[g.morph[kEyeWideLeft + e]] = std::min(face.face[wide] + eyes.lid_up[e][l], 1.0f);
+    w[g.morph[kEyeWideLeft + e]] = std::min(eye_wide[e] + eyes.lid_up[e][l], 1.0f);
   }
 }
 

@@ -232,6 +232,20 @@ class CharacterPool {
   /// while the character was off screen. Otherwise the face stage rewrites only what
   /// moves every frame, unless expressions or the rig's retarget also write weights.
   Vec<uint8_t> face_stale_;
+  /// What the face stage lays over the profile's base every frame, taken from the
+  /// profile's output whenever the base is written (both come from it, and it changes
+  /// rarely): 12 floats in one cache line, where reading them from the 264-byte output
+  /// touched four lines per character per frame.
+  struct FaceRiders {
+    float brow_inner_up = 0.0f;
+    float brow_down[2] = {};    ///< left, right
+    float smile[2] = {};        ///< mouthSmile left, right
+    float eye_blink[2] = {};    ///< The mood's eyeBlink left, right.
+    float eye_wide[2] = {};     ///< The mood's eyeWide left, right.
+    float lid_baseline = 0.0f;  ///< ProfileDrive::kEyelidBaseline.
+    float blink_suppression[2] = {};
+  };
+  Vec<FaceRiders> riders_;
   Vec<uint8_t> lod_;  ///< Lod per character.
   /// Set by the gaze stage when a large shift asks for a blink; the blink stage takes it
   /// up (the gaze never writes the blink's state).

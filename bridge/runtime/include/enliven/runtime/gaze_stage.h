@@ -169,8 +169,9 @@ class GazeStage {
            std::span<uint8_t> blink_requests, std::span<const uint8_t> lods);
 
   /// Writes character i's eyeLook weights and adds its lids' rise to the profile's eyeWide
-  /// (its eyeBlink share, lid_down, is merged with the blink by the caller).
-  void WriteMorphs(uint32_t i, const GazeBinding& rig, const mood::ProfileOutput& face,
+  /// (`eye_wide`, left and right; its eyeBlink share, lid_down, is merged with the blink
+  /// by the caller).
+  void WriteMorphs(uint32_t i, const GazeBinding& rig, const float (&eye_wide)[2],
                    float* weights) const;
 
   /// World transform of the chain's parent for character i this frame.
