@@ -91,7 +91,8 @@ TEST(Expressions, ABoneASetMovesOrScalesMovesAloneAndTheRestStayTheTwinsPose) {
   d[1].expression = "0.01";
   enl_expressions set{};
   ASSERT_EQ(enl_expressions_create(f.context(), d, 2, &set, nullptr), ENL_OK) << enl_last_error();
-  for (int frame = 0; frame < 30; ++frame) ASSERT_EQ(enl_context_update(f.context(), 1.0f / 60.0f), ENL_OK);
+  for (int frame = 0; frame < 30; ++frame)
+    ASSERT_EQ(enl_context_update(f.context(), 1.0f / 60.0f), ENL_OK);
   ASSERT_EQ(enl_character_set_expressions(f.context(), with, set), ENL_OK) << enl_last_error();
   const int biceps = f.BoneIndex(with, "leftBiceps"), arm = f.BoneIndex(with, "rightUpperArm");
   auto same = [](const enl_bone_pose& a, const enl_bone_pose& b) {

@@ -295,6 +295,49 @@ TEST(CApiFailure, CharactersSurviveEveryAllocationFailure) {
                 },
                 [&] { h.Check(); }),
             0);
+  // A set that scales a bone the body does not gives the character every bone's
+  // translation and scale when it is given (pose_buffers.h); refused, the character goes
+  // on without the set.
+  enl_expression_desc d{};
+  d.output = "leftBiceps.scale";
+  d.expression = "1.2";
+  enl_expressions set{};
+  ASSERT_EQ(enl_expressions_create(h.context(), &d, 1, &set, nullptr), ENL_OK) << enl_last_error();
+  auto biceps_scale = [&](enl_character c) {
+    uint32_t bones = 0;
+    EXPECT_EQ(enl_character_get_bone_count(h.context(), c, &bones), ENL_OK);
+    std::vector<enl_bone_pose> poses(bones);
+    EXPECT_EQ(
+        enl_character_get_bone_poses(h.context(), c, ENL_BONE_SPACE_OFFSET, poses.data(), bones),
+        ENL_OK);
+    for (uint32_t b = 0; b < bones; ++b) {
+      const char* name = nullptr;
+      EXPECT_EQ(enl_character_get_bone_name(h.context(), c, b, &name), ENL_OK);
+      if (name && std::string(name) == "leftBiceps") return poses[b].scale[0];
+    }
+    ADD_FAILURE() << "no leftBiceps bone";
+    return 0.0f;
+  };
+  int refused = 0;
+  EXPECT_GT(SweepFailures(
+                Inject::kHooks, "enl_character_set_expressions",
+                [&] {
+                  enl_character_desc desc{};
+                  desc.rig = h.rig();
+                  enl_character c{};
+                  enl_result r = enl_character_create(h.context(), &desc, &c);
+                  if (r != ENL_OK) return r;
+                  r = enl_character_set_expressions(h.context(), c, set);
+                  EXPECT_EQ(enl_character_update(h.context(), c, 1.0f / 60.0f), ENL_OK);
+                  EXPECT_EQ(biceps_scale(c), r == ENL_OK ? 1.2f : 1.0f) << enl_last_error();
+                  if (r == ENL_ERROR_OUT_OF_MEMORY) ++refused;
+                  enl_character_destroy(h.context(), c);
+                  return r;
+                },
+                [&] { h.Check(); }),
+            0);
+  EXPECT_GT(refused, 0) << "giving the set never allocated";
+  ASSERT_EQ(enl_expressions_destroy(h.context(), set), ENL_OK);
 }
 
 TEST(CApiFailure, ChannelMapsSurviveEveryAllocationFailure) {

@@ -892,7 +892,10 @@ ENL_API enl_result enl_expressions_create_from_file(enl_context* context, const 
 ENL_API enl_result enl_expressions_destroy(enl_context* context, enl_expressions expressions);
 
 /** Gives a character a set (the zero handle removes it). Expressions run every frame
- * after the controllers. Several characters may share one set. */
+ * after the controllers. Several characters may share one set. A set that moves or scales
+ * a bone Enliven itself does not (anything but the shoulders and the breastbone) makes
+ * room for every bone's translation and scale in this call, once per character:
+ * ENL_ERROR_OUT_OF_MEMORY then, if the hooks refuse it, with nothing changed. */
 ENL_API enl_result enl_character_set_expressions(enl_context* context, enl_character character,
                                                  enl_expressions expressions);
 

@@ -716,7 +716,8 @@ bool CharacterPool::SetExpressions(uint32_t dense, uint32_t id) {
   // A set that moves or scales a bone the body does not gets room for every bone's
   // translation and scale now (may throw bad_alloc, before anything changed), so its
   // frames never allocate.
-  if (slot_plus_one != 0 && NeedsMovableBones(pose_[dense], *expression_sets_[slot_plus_one - 1].set))
+  if (slot_plus_one != 0 &&
+      NeedsMovableBones(pose_[dense], *expression_sets_[slot_plus_one - 1].set))
     pose_[dense].MakeAllMovable();
   const uint32_t old = expression_set_[dense];
   if (old != 0 && old != slot_plus_one) {

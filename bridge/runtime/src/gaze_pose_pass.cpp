@@ -7,7 +7,8 @@
 namespace enliven::runtime {
 
 #if defined(ENLIVEN_GAZE_AVX2)
-void RunGazePosePassAvx2(GazePoseBlock& b, GazeEyeBlock& e, const GazePoseConstants& c);  // gaze_pose_pass_avx2.cpp
+// gaze_pose_pass_avx2.cpp
+void RunGazePosePassAvx2(GazePoseBlock& b, GazeEyeBlock& e, const GazePoseConstants& c);
 #endif
 
 void RunGazePosePass(GazePoseBlock& b, GazeEyeBlock& e, const GazePoseConstants& c) {
