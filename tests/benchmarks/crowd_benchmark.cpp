@@ -123,22 +123,26 @@ void BM_Lod(benchmark::State& state) {
   state.counters["state_bytes"] = static_cast<double>(crowd.bytes_per_character);
   SetTimePerCharacter(state, n);
 }
-BENCHMARK(BM_Lod)->ArgsProduct({{0, 1, 2, 3}, {10000}})->Args({0, 100000});
+BENCHMARK(BM_Lod)->ArgsProduct({{0, 1, 2, 3}, {10000}})->Args({0, 100000})->Args({3, 100000});
 
 // One stage alone (CharacterPool::RunStageAlone) on the inputs of the frame before: where
 // the full frame's time goes.
 void BM_Stage(benchmark::State& state) {
   const auto stage = static_cast<enliven::runtime::CharacterPool::Stage>(state.range(0));
-  constexpr uint32_t kN = 10000;
-  Crowd crowd(kN);
+  const auto n = static_cast<uint32_t>(state.range(1));
+  Crowd crowd(n);
   state.SetLabel(enliven::runtime::CharacterPool::StageName(stage));
   for (auto _ : state) {
-    crowd.ctx->characters.RunStageAlone(stage, 0, kN, 1.0f / 60.0f);
+    crowd.ctx->characters.RunStageAlone(stage, 0, n, 1.0f / 60.0f);
     benchmark::ClobberMemory();
   }
-  SetTimePerCharacter(state, kN);
+  SetTimePerCharacter(state, n);
 }
-BENCHMARK(BM_Stage)->DenseRange(0, enliven::runtime::CharacterPool::kStageCount - 1);
+// BM_Stage/STAGE/N: each stage alone on N characters; at 100 000 (beyond the caches) it
+// shows which stages wait on memory.
+BENCHMARK(BM_Stage)->ArgsProduct(
+    {benchmark::CreateDenseRange(0, enliven::runtime::CharacterPool::kStageCount - 1, 1),
+     {10000, 100000}});
 
 // The frame plus reading every character's 52 weights and its driven bones' rotations in
 // one enl_read_poses call through a channel map (the engine's order: here the rig's own),
