@@ -170,7 +170,7 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
 
 void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& breathing,
                      const animation::GripOutput& grip, const animation::IdleNoiseOutput& noise,
-                     bool fingers, PoseBuffers& pose) {
+                     bool fingers, const PoseRefs& pose) {
   auto slot = [&](BoneRole r) { return body.slot[static_cast<int>(r)]; };
   pose.scales[body.breastbone_move] =
       glm::vec3(breathing.breastbone_scale[0], breathing.breastbone_scale[1],

@@ -68,7 +68,7 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
       fingers_stale_(HookAllocator<uint8_t>(hooks)),
       drives_stale_(HookAllocator<uint8_t>(hooks)),
       grip_check_(HookAllocator<uint8_t>(hooks)),
-      weights_(HookAllocator<float*>(hooks)),
+      refs_(HookAllocator<PoseRefs>(hooks)),
       time_(HookAllocator<double>(hooks)),
       expression_set_(HookAllocator<uint32_t>(hooks)),
       pose_serial_(HookAllocator<uint32_t>(hooks)),
@@ -107,7 +107,7 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
   fingers_stale_.reserve(capacity_);
   drives_stale_.reserve(capacity_);
   grip_check_.reserve(capacity_);
-  weights_.reserve(capacity_);
+  refs_.reserve(capacity_);
   time_.reserve(capacity_);
   expression_set_.reserve(capacity_);
   pose_serial_.reserve(capacity_);
@@ -188,7 +188,7 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   lod_.push_back(static_cast<uint8_t>(Lod::kFull));
   shift_blink_.push_back(0);
   pose_.push_back(std::move(pose));
-  weights_.push_back(pose_.back().weights.data());
+  refs_.push_back(RefsOf(pose_.back()));
   gaze_.Push(seed);
   gaze_.input(dense).facing.forward = rig.facing.forward;
   gaze_.input(dense).facing.up = rig.facing.up;
@@ -222,7 +222,7 @@ void CharacterPool::Destroy(uint32_t dense) {
   SwapRemove(fingers_stale_, dense);
   SwapRemove(drives_stale_, dense);
   SwapRemove(grip_check_, dense);
-  SwapRemove(weights_, dense);
+  SwapRemove(refs_, dense);
   SwapRemove(time_, dense);
   SwapRemove(expression_set_, dense);
   SwapRemove(pose_serial_, dense);
@@ -399,7 +399,7 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
   for (uint32_t i = first; i < first + count; ++i) {
     const auto lod = static_cast<Lod>(lod_[i]);
     if (lod >= Lod::kFaceOnly) continue;
-    PoseBuffers& pose = pose_[i];
+    const PoseRefs& pose = refs_[i];
     // The fingers only when the grip moved (or the tier brought them back).
     const bool fingers = lod == Lod::kFull && (grip_due[i - first] || fingers_stale_[i]);
     ComposeBodyPose(pose.rig->body, breathing_out_[i], grip_out_[i], noise_out_[i], fingers, pose);
@@ -410,7 +410,7 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
 // 3. Gaze: wander or look-at, eyes/head/neck offsets; a large shift requests a blink,
 //    which the blink stage starts in this same frame.
 void CharacterPool::RunGazeStage(uint32_t first, uint32_t count, float dt) {
-  gaze_.Run(first, count, dt, std::span<PoseBuffers>(pose_.data(), pose_.size()),
+  gaze_.Run(first, count, dt, std::span<const PoseRefs>(refs_.data(), refs_.size()),
             std::span<const animation::IdleNoiseOutput>(noise_out_.data(), noise_out_.size()),
             std::span<uint8_t>(shift_blink_.data(), shift_blink_.size()),
             std::span<const uint8_t>(lod_.data(), lod_.size()));
@@ -444,7 +444,7 @@ void CharacterPool::RunFaceStage(uint32_t first, uint32_t count, float dt) {
       continue;
     }
     // Only the profile changes the face's base; what rides on it is rewritten every frame.
-    const bool shared = expression_set_[i] != 0 || !pose_[i].rig->retarget.empty();
+    const bool shared = expression_set_[i] != 0 || !refs_[i].rig->retarget.empty();
     WriteFace(i, changed || face_stale_[i] || shared);
     face_stale_[i] = 0;
     TouchPose(i);
@@ -455,7 +455,7 @@ void CharacterPool::RunFaceStage(uint32_t first, uint32_t count, float dt) {
 //    targets: VRM presets, mapped emotions). After the channel expressions (5).
 void CharacterPool::RunRetargetStage(uint32_t first, uint32_t count) {
   for (uint32_t i = first; i < first + count; ++i)
-    if (!pose_[i].rig->retarget.empty() && static_cast<Lod>(lod_[i]) != Lod::kOffScreen)
+    if (!refs_[i].rig->retarget.empty() && static_cast<Lod>(lod_[i]) != Lod::kOffScreen)
       RunRetarget(i);
 }
 
@@ -503,8 +503,8 @@ void CharacterPool::ApplyProfileDrives(uint32_t first, uint32_t count) {
 
 void CharacterPool::WriteFace(uint32_t i, bool base) {
   using animation::MorphChannel;
-  float* w = weights_[i];
-  const RigEntry& rig = *pose_[i].rig;
+  float* w = refs_[i].weights;
+  const RigEntry& rig = *refs_[i].rig;
   const std::array<int32_t, animation::kMorphChannelCount>& at = rig.face_index;
   FaceRiders& r = riders_[i];
   // Every weight the rest of this function writes is rewritten from the riders each
@@ -548,8 +548,8 @@ void CharacterPool::WriteFace(uint32_t i, bool base) {
 }
 
 void CharacterPool::RunRetarget(uint32_t i) {
-  const RigEntry& rig = *pose_[i].rig;
-  float* w = weights_[i];
+  const RigEntry& rig = *refs_[i].rig;
+  float* w = refs_[i].weights;
   float src[kSourceCount];
   for (int c = 0; c < animation::kMorphChannelCount; ++c) src[kSourceChannel + c] = w[rig.face_index[c]];
   const mood::AffectState& a = mood_.state(i);
@@ -718,7 +718,10 @@ bool CharacterPool::SetExpressions(uint32_t dense, uint32_t id) {
   // frames never allocate.
   if (slot_plus_one != 0 &&
       NeedsMovableBones(pose_[dense], *expression_sets_[slot_plus_one - 1].set))
+  {
     pose_[dense].MakeAllMovable();
+    refs_[dense] = RefsOf(pose_[dense]);  // the translations and scales moved
+  }
   const uint32_t old = expression_set_[dense];
   if (old != 0 && old != slot_plus_one) {
     ResetOutputs(pose_[dense], *expression_sets_[old - 1].set);

@@ -72,7 +72,8 @@ Axes AxesInP(const GazeBinding& g, const animation::HeadAxes& facing) {
 }
 
 // World transform of P this frame.
-glm::mat4 ChainParentWorldOf(const GazeInput& in, const GazeBinding& g, const PoseBuffers& pose) {
+// (`rotations`: the pose's, PoseBuffers::rotations or PoseRefs::rotations.)
+glm::mat4 ChainParentWorldOf(const GazeInput& in, const GazeBinding& g, const glm::quat* rotations) {
   // The engine's world matrix of the parent bone carries the rig's scale; P does not.
   if (in.world_is_chain_parent)
     return in.world * glm::mat4(glm::vec4(1.0f / g.parent_scale.x, 0.0f, 0.0f, 0.0f),
@@ -81,7 +82,7 @@ glm::mat4 ChainParentWorldOf(const GazeInput& in, const GazeBinding& g, const Po
                                 glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
   glm::mat4 pw = in.world * g.parent_model;
   // The parent's own offset (breathing and noise on the chest) turns the chain with it.
-  if (g.parent_driven) pw = pw * glm::mat4_cast(pose.rotations[g.parent_slot]);
+  if (g.parent_driven) pw = pw * glm::mat4_cast(rotations[g.parent_slot]);
   return pw;
 }
 
@@ -215,14 +216,14 @@ void GazeStage::SwapRemove(uint32_t i) {
   Remove(frame_, i);
 }
 
-void GazeStage::Run(uint32_t first, uint32_t count, float dt, std::span<PoseBuffers> poses,
+void GazeStage::Run(uint32_t first, uint32_t count, float dt, std::span<const PoseRefs> poses,
                     std::span<const animation::IdleNoiseOutput> noise,
                     std::span<uint8_t> blink_requests, std::span<const uint8_t> lods) {
   for (uint32_t c = first; c < first + count; c += kChunk)
     RunChunk(c, std::min(kChunk, first + count - c), dt, poses, noise, blink_requests, lods);
 }
 
-void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<PoseBuffers> poses,
+void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<const PoseRefs> poses,
                          std::span<const animation::IdleNoiseOutput> noise,
                          std::span<uint8_t> blink_requests, std::span<const uint8_t> lods) {
   const GazeSettings& s = settings_;
@@ -282,7 +283,7 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
     animation::LookAtTracker& tr = tracker_[i];
     if (in.has_target && !frame_[i].averting) {
       animation::LookAtYawPitchInput q;
-      q.parent_world = ChainParentWorldOf(in, g, poses[i]);
+      q.parent_world = ChainParentWorldOf(in, g, poses[i].rotations);
       parent_world[i - first] = q.parent_world;  // for the vergence below
       q.head_position = glm::vec3(q.parent_world * glm::vec4(g.eye_mid, 1.0f));
       q.target = in.target;
@@ -335,7 +336,7 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
   // One character's inputs and state into lane l.
   auto gather = [&](uint32_t i, int l) {
     const GazeInput& in = input_[i];
-    const PoseBuffers& pose = poses[i];
+    const PoseRefs& pose = poses[i];
     const GazeBinding& g = pose.rig->gaze;
     const animation::GazeOutput& o = gaze_out_[i];
     const animation::IdleNoiseOutput& n = noise[i];
@@ -408,7 +409,7 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<Pos
   auto scatter = [&](int l) {
     const uint32_t i = lane_of[l];
     const GazePoseBlock& b = block;
-    PoseBuffers& pose = poses[i];
+    const PoseRefs& pose = poses[i];
     const GazeBinding& g = pose.rig->gaze;
     auto quat = [&](int j) {
       return glm::quat(b.rotation[j][0][l], b.rotation[j][1][l], b.rotation[j][2][l],
@@ -481,7 +482,7 @@ void GazeStage::TriggerShiftBlink(uint32_t i, uint8_t& blink_request) {
 }
 
 glm::mat4 GazeStage::ChainParentWorld(uint32_t i, const PoseBuffers& pose) const {
-  return ChainParentWorldOf(input_[i], pose.rig->gaze, pose);
+  return ChainParentWorldOf(input_[i], pose.rig->gaze, pose.rotations.data());
 }
 
 void GazeStage::WriteMorphs(uint32_t i, const GazeBinding& g, const float (&eye_wide)[2],

@@ -64,7 +64,7 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
 /// left as they are (ENL_LOD_NO_FINGERS).
 void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& breathing,
                      const animation::GripOutput& grip, const animation::IdleNoiseOutput& noise,
-                     bool fingers, PoseBuffers& pose);
+                     bool fingers, const PoseRefs& pose);
 
 /// Puts the bones ComposeBodyPose writes back to rest: only the fingers, or all of them
 /// (breastbone, chest, shoulders, fingers). For the levels of detail that stop writing them.

@@ -223,7 +223,7 @@ class CharacterPool {
   /// again. A settled grip stays settled while its drives hold, as each run only brings
   /// its smoothed drives nearer to them.
   Vec<uint8_t> grip_check_;
-  Vec<float*> weights_;  ///< pose_[i].weights.data(), for the write pass.
+  Vec<PoseRefs> refs_;  ///< RefsOf(pose_[i]), for the stages that write the pose.
   Vec<double> time_;
   Vec<uint32_t> expression_set_;  ///< Slot + 1 in expression_sets_; 0: none.
   Vec<uint32_t> pose_serial_;

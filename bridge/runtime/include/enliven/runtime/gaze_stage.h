@@ -37,6 +37,7 @@
 namespace enliven::runtime {
 
 struct PoseBuffers;
+struct PoseRefs;
 
 inline constexpr float kDeg = 0.017453292519943295f;
 
@@ -164,7 +165,7 @@ class GazeStage {
   /// blink: the blink stage takes them up, so the gaze never touches its state. `lods`
   /// (character_pool.h's Lod per character): no vergence from kNoFingers on, no pose
   /// (nor the eye aim that only feeds it) for kOffScreen; the state advances at every tier.
-  void Run(uint32_t first, uint32_t count, float dt, std::span<PoseBuffers> poses,
+  void Run(uint32_t first, uint32_t count, float dt, std::span<const PoseRefs> poses,
            std::span<const animation::IdleNoiseOutput> noise,
            std::span<uint8_t> blink_requests, std::span<const uint8_t> lods);
 
@@ -180,7 +181,7 @@ class GazeStage {
  private:
   /// Run over at most kChunk characters (its scratch lives on the stack).
   static constexpr uint32_t kChunk = 64;
-  void RunChunk(uint32_t first, uint32_t count, float dt, std::span<PoseBuffers> poses,
+  void RunChunk(uint32_t first, uint32_t count, float dt, std::span<const PoseRefs> poses,
                 std::span<const animation::IdleNoiseOutput> noise,
                 std::span<uint8_t> blink_requests, std::span<const uint8_t> lods);
   void TriggerShiftBlink(uint32_t i, uint8_t& blink_request);

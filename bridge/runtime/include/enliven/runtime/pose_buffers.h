@@ -6,6 +6,7 @@
 // body, gaze, face and expression stages meet only here (and in the controller outputs the
 // pool hands each of them), never in each other's state.
 
+#include <algorithm>
 #include <cassert>
 #include <cstdint>
 #include <memory>
@@ -80,8 +81,9 @@ struct PoseBuffers {
     rest_move_ = moves.count;
     own_moves_.clear();
   }
-  /// Every slot gets its own translation and scale (once; may throw bad_alloc). The
-  /// entries that could move before keep their index and value.
+  /// Every slot gets its own translation and scale (once; may throw bad_alloc, and then
+  /// nothing changed). The entries that could move before keep their index and value.
+  /// The translations and scales move: refresh any PoseRefs of these buffers.
   void MakeAllMovable() {
     if (AllMovable()) return;
     const uint32_t slots = static_cast<uint32_t>(rotations.size());
@@ -90,9 +92,15 @@ struct PoseBuffers {
     for (uint16_t& m : index)
       if (m == rest_move_) m = static_cast<uint16_t>(next++);
     const animation::Transform rest;
-    translations.resize(next, rest.translation);  // the old rest entry is now a slot's
-    scales.resize(next, rest.scale);
-    own_moves_ = std::move(index);
+    // (The old rest entry is now a slot's, at rest.)
+    Vec<glm::vec3> t(next, rest.translation, translations.get_allocator());
+    Vec<glm::vec3> s(next, rest.scale, scales.get_allocator());
+    std::copy(translations.begin(), translations.end(), t.begin());
+    std::copy(scales.begin(), scales.end(), s.begin());
+    // Nothing below throws.
+    translations.swap(t);
+    scales.swap(s);
+    own_moves_.swap(index);
     moves_ = nullptr;
   }
   bool AllMovable() const { return moves_ == nullptr; }
@@ -145,6 +153,23 @@ struct PoseBuffers {
   uint16_t rest_move_ = 0;           ///< The shared rest entry (while moves_ is set).
   Vec<uint16_t> own_moves_;          ///< After MakeAllMovable: an entry for every slot.
 };
+
+/// Where a character's pose buffers are, for the stages that write them every frame: 40
+/// bytes per character in one array of the pool. Reached through PoseBuffers they cost a
+/// read of its 256-byte header first, and past the caches (BM_Stage/1/100000), with dozens
+/// of per-character arrays swept at once, that read waited on memory. Valid until the
+/// buffers are reallocated (only at creation and in MakeAllMovable, which refresh it).
+struct PoseRefs {
+  const RigEntry* rig = nullptr;
+  float* weights = nullptr;
+  glm::quat* rotations = nullptr;
+  glm::vec3* translations = nullptr;  ///< By move entry (PoseBuffers::MoveOf), as there.
+  glm::vec3* scales = nullptr;
+};
+inline PoseRefs RefsOf(PoseBuffers& p) {
+  return {p.rig.get(), p.weights.data(), p.rotations.data(), p.translations.data(),
+          p.scales.data()};
+}
 
 /// How much of a character's pose an update writes (set by the engine per character, e.g.
 /// from its distance to the camera). Every tier advances the whole state (blinks,
