@@ -73,14 +73,15 @@ Axes AxesInP(const GazeBinding& g, const animation::HeadAxes& facing) {
 
 // World transform of P this frame.
 // (`rotations`: the pose's, PoseBuffers::rotations or PoseRefs::rotations.)
-glm::mat4 ChainParentWorldOf(const GazeInput& in, const GazeBinding& g, const glm::quat* rotations) {
+glm::mat4 ChainParentWorldOf(const glm::mat4& world, const GazeInput& in, const GazeBinding& g,
+                             const glm::quat* rotations) {
   // The engine's world matrix of the parent bone carries the rig's scale; P does not.
   if (in.world_is_chain_parent)
-    return in.world * glm::mat4(glm::vec4(1.0f / g.parent_scale.x, 0.0f, 0.0f, 0.0f),
+    return world * glm::mat4(glm::vec4(1.0f / g.parent_scale.x, 0.0f, 0.0f, 0.0f),
                                 glm::vec4(0.0f, 1.0f / g.parent_scale.y, 0.0f, 0.0f),
                                 glm::vec4(0.0f, 0.0f, 1.0f / g.parent_scale.z, 0.0f),
                                 glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-  glm::mat4 pw = in.world * g.parent_model;
+  glm::mat4 pw = world * g.parent_model;
   // The parent's own offset (breathing and noise on the chest) turns the chain with it.
   if (g.parent_driven) pw = pw * glm::mat4_cast(rotations[g.parent_slot]);
   return pw;
@@ -120,6 +121,7 @@ bool GazeSettings::Validate() const {
 
 GazeStage::GazeStage(const Hooks* h)
     : input_(HookAllocator<GazeInput>(h)),
+      world_(HookAllocator<glm::mat4>(h)),
       saccade_drives_(HookAllocator<animation::SaccadeDrives>(h)),
       saccade_(HookAllocator<animation::SaccadeState>(h)),
       saccade_out_(HookAllocator<animation::SaccadeOutput>(h)),
@@ -139,6 +141,7 @@ GazeStage::GazeStage(const Hooks* h)
 
 void GazeStage::Reserve(uint32_t n) {
   input_.reserve(n);
+  world_.reserve(n);
   saccade_drives_.reserve(n);
   saccade_.reserve(n);
   saccade_out_.reserve(n);
@@ -157,6 +160,7 @@ void GazeStage::Reserve(uint32_t n) {
 
 void GazeStage::Push(uint64_t seed) {
   input_.push_back(GazeInput{});
+  world_.push_back(glm::mat4(1.0f));
   saccade_drives_.push_back(animation::SaccadeDrives{});
   saccade_.push_back(animation::MakeSaccadeState(seed, settings_.saccades));
   saccade_out_.push_back(animation::SaccadeOutput{});
@@ -201,6 +205,7 @@ void GazeStage::SwapRemove(uint32_t i) {
   }
   if (last % kGazeBlock == 0) eyes_.pop_back();
   Remove(input_, i);
+  Remove(world_, i);
   Remove(saccade_drives_, i);
   Remove(saccade_, i);
   Remove(saccade_out_, i);
@@ -283,7 +288,7 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<con
     animation::LookAtTracker& tr = tracker_[i];
     if (in.has_target && !frame_[i].averting) {
       animation::LookAtYawPitchInput q;
-      q.parent_world = ChainParentWorldOf(in, g, poses[i].rotations);
+      q.parent_world = ChainParentWorldOf(world_[i], in, g, poses[i].rotations);
       parent_world[i - first] = q.parent_world;  // for the vergence below
       q.head_position = glm::vec3(q.parent_world * glm::vec4(g.eye_mid, 1.0f));
       q.target = in.target;
@@ -482,7 +487,7 @@ void GazeStage::TriggerShiftBlink(uint32_t i, uint8_t& blink_request) {
 }
 
 glm::mat4 GazeStage::ChainParentWorld(uint32_t i, const PoseBuffers& pose) const {
-  return ChainParentWorldOf(input_[i], pose.rig->gaze, pose.rotations.data());
+  return ChainParentWorldOf(world_[i], input_[i], pose.rig->gaze, pose.rotations.data());
 }
 
 void GazeStage::WriteMorphs(uint32_t i, const GazeBinding& g, const float (&eye_wide)[2],

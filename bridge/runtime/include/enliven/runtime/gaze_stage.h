@@ -103,16 +103,16 @@ enum class EyeOutput : uint8_t {
   kBoth = 3,
 };
 
-/// What the game set for one character.
+/// What the game set for one character (its world transform is apart, GazeStage::world:
+/// read only while it tracks a target, it would take most of the lines every frame reads).
 struct GazeInput {
-  glm::mat4 world{1.0f};  ///< World transform of the root, or of the neck's parent.
   glm::vec3 target{0.0f};  ///< World-space attention target.
   animation::HeadAxes facing;  ///< Model-space forward/up of the character.
   float wander_pitch_offset = 0.0f;  ///< Added to the wander's pitch (tired looks down), rad.
   /// The conversational mode (mood::ConversationMode: 0 idle, 1 listening, 2 speaking):
   /// with a target, listening and speaking look away from it now and then.
   uint8_t conversation = 0;
-  uint8_t world_is_chain_parent = 0;
+  uint8_t world_is_chain_parent = 0;  ///< GazeStage::world is the neck's parent's.
   uint8_t has_target = 0;
   EyeOutput eye_output = EyeOutput::kAuto;
 };
@@ -148,6 +148,10 @@ class GazeStage {
   const GazeSettings& settings() const { return settings_; }
   GazeInput& input(uint32_t i) { return input_[i]; }
   const GazeInput& input(uint32_t i) const { return input_[i]; }
+  /// World transform of character i's root, or of its neck's parent (GazeInput::
+  /// world_is_chain_parent).
+  glm::mat4& world(uint32_t i) { return world_[i]; }
+  const glm::mat4& world(uint32_t i) const { return world_[i]; }
   animation::SaccadeDrives& wander(uint32_t i) { return saccade_drives_[i]; }
   /// Character i's last frame (its eyes come from their columns).
   GazeFrame frame(uint32_t i) const;
@@ -199,6 +203,7 @@ class GazeStage {
 
   GazeSettings settings_;
   Vec<GazeInput> input_;
+  Vec<glm::mat4> world_;
   Vec<animation::SaccadeDrives> saccade_drives_;
   Vec<animation::SaccadeState> saccade_;
   Vec<animation::SaccadeOutput> saccade_out_;
