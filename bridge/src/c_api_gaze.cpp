@@ -111,8 +111,9 @@ enl_result enl_character_set_world_transform(enl_context* context, enl_character
       return Fail(ENL_ERROR_INVALID_ARGUMENT,
                   "%s: the matrix is singular or mirroring (determinant %g)", fn,
                   static_cast<double>(det));
-    context->characters.gaze().world(i) = m;
-    context->characters.gaze().input(i).world_is_chain_parent = space == ENL_WORLD_NECK_PARENT ? 1 : 0;
+    enliven::runtime::GazeStage& gaze = context->characters.gaze();
+    gaze.world(i) = m;
+    gaze.input(i).world_is_chain_parent = space == ENL_WORLD_NECK_PARENT ? 1 : 0;
     return ENL_OK;
   });
 }
