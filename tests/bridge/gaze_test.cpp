@@ -165,6 +165,35 @@ TEST(Gaze, EyesOfThePoseLandOnEveryTarget) {
   }
 }
 
+// The gaze stage keeps the eyes in blocks of 8 characters (gaze_eyes.h): a character made
+// where a removed one was starts with fresh eyes, not the other's, as a character in a new
+// context does, before its first update and after it.
+TEST(Gaze, ACharacterMadeInARemovedOnesPlaceStartsWithFreshEyes) {
+  CharacterFixture f, fresh;
+  const enl_character stays = f.Create(1);
+  enl_character goes = f.Create(2);
+  const float side[3] = {3.0f, 1.8f, 0.5f};
+  ASSERT_EQ(enl_character_set_attention_target(f.context(), goes, side), ENL_OK);
+  for (int frame = 0; frame < 120; ++frame)
+    ASSERT_EQ(enl_context_update(f.context(), 1.0f / 60.0f), ENL_OK);
+  ASSERT_EQ(enl_character_destroy(f.context(), goes), ENL_OK);
+  const enl_character a = f.Create(3), b = fresh.Create(3);
+  for (int frame = 0; frame < 2; ++frame) {
+    enl_gaze_state ga{}, gb{};
+    ASSERT_EQ(enl_character_get_gaze(f.context(), a, &ga), ENL_OK);
+    ASSERT_EQ(enl_character_get_gaze(fresh.context(), b, &gb), ENL_OK);
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(ga.direction[c], gb.direction[c]) << "frame " << frame;
+    for (int e = 0; e < 2; ++e) {
+      EXPECT_EQ(ga.eye_yaw_deg[e], gb.eye_yaw_deg[e]) << "frame " << frame;
+      EXPECT_EQ(ga.eye_pitch_deg[e], gb.eye_pitch_deg[e]) << "frame " << frame;
+    }
+    EXPECT_EQ(ga.time_on_target, gb.time_on_target);
+    ASSERT_EQ(enl_character_update(f.context(), a, 1.0f / 60.0f), ENL_OK);
+    ASSERT_EQ(enl_character_update(fresh.context(), b, 1.0f / 60.0f), ENL_OK);
+  }
+  (void)stays;
+}
+
 TEST(Gaze, SmallShiftsMoveTheEyesAlone) {
   GazeSim s(2);
   ASSERT_EQ(enl_character_set_gaze_wander(s.ctx(), s.c(), 0.0f, 1.0f), ENL_OK);

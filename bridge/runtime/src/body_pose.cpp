@@ -143,16 +143,16 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
   // The slots that move or scale, each with its own entry (unbound roles share the
   // scratch slot's); every other slot reads the shared rest entry.
   body.moves.index.assign(driven_bones.size() + 1, 0xFFFF);
-  auto move_entry = [&](BoneRole role) {
-    uint16_t& m = body.moves.index[static_cast<size_t>(body.slot[static_cast<int>(role)])];
+  auto move_entry = [&](int16_t slot) {
+    uint16_t& m = body.moves.index[static_cast<size_t>(slot)];
     if (m == 0xFFFF) m = body.moves.count++;
     return m;
   };
-  body.breastbone_move = move_entry(BoneRole::kBreastbone);
-  body.shoulder_move[0] = move_entry(BoneRole::kLeftShoulder);
-  body.shoulder_move[1] = move_entry(BoneRole::kRightShoulder);
-  uint16_t& scratch_move = body.moves.index[static_cast<size_t>(scratch)];
-  if (scratch_move == 0xFFFF) scratch_move = body.moves.count++;
+  auto role_slot = [&](BoneRole role) { return body.slot[static_cast<int>(role)]; };
+  body.breastbone_move = move_entry(role_slot(BoneRole::kBreastbone));
+  body.shoulder_move[0] = move_entry(role_slot(BoneRole::kLeftShoulder));
+  body.shoulder_move[1] = move_entry(role_slot(BoneRole::kRightShoulder));
+  move_entry(scratch);
   for (uint16_t& m : body.moves.index)
     if (m == 0xFFFF) m = body.moves.count;
   for (const FingerRole& f : kFingerRoles) {

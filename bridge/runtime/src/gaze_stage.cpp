@@ -78,9 +78,9 @@ glm::mat4 ChainParentWorldOf(const glm::mat4& world, const GazeInput& in, const 
   // The engine's world matrix of the parent bone carries the rig's scale; P does not.
   if (in.world_is_chain_parent)
     return world * glm::mat4(glm::vec4(1.0f / g.parent_scale.x, 0.0f, 0.0f, 0.0f),
-                                glm::vec4(0.0f, 1.0f / g.parent_scale.y, 0.0f, 0.0f),
-                                glm::vec4(0.0f, 0.0f, 1.0f / g.parent_scale.z, 0.0f),
-                                glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+                             glm::vec4(0.0f, 1.0f / g.parent_scale.y, 0.0f, 0.0f),
+                             glm::vec4(0.0f, 0.0f, 1.0f / g.parent_scale.z, 0.0f),
+                             glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
   glm::mat4 pw = world * g.parent_model;
   // The parent's own offset (breathing and noise on the chest) turns the chain with it.
   if (g.parent_driven) pw = pw * glm::mat4_cast(rotations[g.parent_slot]);
@@ -175,25 +175,12 @@ void GazeStage::Push(uint64_t seed) {
   blink_armed_.push_back(1);
   bout_end_.push_back(-1.0);
   frame_.push_back(Flags{});
-  // The new character's lane, at GazeFrame's defaults (a block's lanes past the last
+  // The new character's lane at GazeFrame's defaults (a block's lanes past the last
   // character hold whatever a removed one left).
   const auto i = static_cast<uint32_t>(frame_.size() - 1);
   if (i % kGazeBlock == 0) eyes_.push_back(GazeEyeBlock{});
-  const GazeFrame rest;
-  GazeEyeBlock& e = eye_block(i);
-  const int l = static_cast<int>(i % kGazeBlock);
-  e.vergence[l] = 0.0f;
-  for (int k = 0; k < 2; ++k) {
-    e.eye_yaw[k][l] = rest.eye_yaw[k];
-    e.eye_pitch[k][l] = rest.eye_pitch[k];
-    e.lid_down[k][l] = rest.lid_down[k];
-    e.lid_up[k][l] = rest.lid_up[k];
-  }
-  for (int c = 0; c < 3; ++c) {
-    e.direction[c][l] = rest.direction_p[c];
-    e.eye_mid_now[c][l] = rest.eye_mid_p[c];
-  }
-  e.time_on_target[l] = rest.time_on_target;
+  static constexpr GazeEyeBlock kRest{};
+  CopyEyeLane(kRest, 0, eye_block(i), static_cast<int>(i % kGazeBlock));
 }
 
 void GazeStage::SwapRemove(uint32_t i) {
@@ -445,12 +432,7 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<con
         CopyEyeLane(eye_block(lane_of[l < lanes ? l : 0]), lane(l), loose, l);
     RunGazePosePass(block, in_place ? eye_block(base) : loose, pc);
     if (!in_place)
-      for (int l = 0; l < lanes; ++l) {
-        // (The pass does not touch time_on_target: the copy back keeps the column's.)
-        const float t = eye_block(lane_of[l]).time_on_target[lane(l)];
-        CopyEyeLane(loose, l, eye_block(lane_of[l]), lane(l));
-        eye_block(lane_of[l]).time_on_target[lane(l)] = t;
-      }
+      for (int l = 0; l < lanes; ++l) CopyEyeLane(loose, l, eye_block(lane_of[l]), lane(l));
     for (int l = 0; l < lanes; ++l) scatter(l);
     lanes = 0;
     pc.any_frames = 0;

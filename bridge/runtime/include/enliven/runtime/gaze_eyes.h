@@ -18,11 +18,13 @@ inline constexpr int kGazeBlock = 8;
 struct GazeEyeBlock {
   static constexpr int W = kGazeBlock;
   // State, read and written by the pass.
+  // A block made with GazeEyeBlock{} holds GazeFrame's defaults in every lane.
   float vergence[W];  ///< The angle between the eyes, rad.
   float eye_yaw[2][W], eye_pitch[2][W];  ///< Per eye, in the head (+ = the character's left).
   // Results of the pass.
   float lid_down[2][W], lid_up[2][W];  ///< The lid-eye coupling's eyeBlink and eyeWide shares.
-  float direction[3][W];    ///< Where the eyes look (unit, mean of both), in P.
+  /// Where the eyes look (unit, mean of both), in P; GazeFrame's +Z before the first pass.
+  float direction[3][W] = {{}, {}, {1, 1, 1, 1, 1, 1, 1, 1}};
   float eye_mid_now[3][W];  ///< The point between the eyes now, in P.
   // The stage's, from the pass's on_target.
   float time_on_target[W];  ///< Seconds the gaze has been on the target.
