@@ -5,76 +5,62 @@
 #include <algorithm>
 #include <cmath>
 
+#include "enliven/animation/idle_noise_layout.h"
 #include "enliven/animation/noise.h"
 #include "enliven/animation/random.h"
 
 namespace enliven::animation {
 namespace {
 
-// 1D gradient noise along time (noise.h), one curve per channel. It is 0 at every lattice
-// point and turns once or twice in between: one octave read at 1 cell/s crosses its mean
-// 0.75 times a second on long seeded runs, so 0.75 cycles per cell makes
-// base_frequency_hz the first octave's measured mean frequency.
-constexpr double kCellsPerCycle = 1.0 / 0.75;
-// The finer octaves take the trunk's phases (as random, and in other streams); each
-// octave past the second moves them on by 1 / golden ratio, so none lines up with another.
-constexpr float kOctavePhaseShift = 0.618034f;
+using namespace idle_noise_layout;  // NOLINT: the job is written in the layout's names
 
-// The odd quintic a x + (2.5 - 2a) x^3 + (a - 1.5) x^5: 1 with zero slope at 1, rising
-// all the way there (for a <= 1.875), slope a at 0, and below 1 just past 1 too. The
-// normalised octave sum is within [-1, 1] by construction (to rounding) and rarely comes
-// near +-1, so this lifts the typical motion towards the set amplitude while keeping the
-// amplitude a bound, with no flat top. a = 1.71 is the slope 1.5 of the cubic soft clip
-// this controller used with GLM's 2D field, times 1.14: the 1D noise has ~12% less RMS,
-// and this restores the old typical amplitude (measured on long seeded runs). Plain
-// arithmetic, where a clamp would make GCC branch instead of vectorising.
-constexpr float kShapeSlope = 1.71f;
 float SoftClip(float x) {
   const float x2 = x * x;
-  return x * (kShapeSlope + x2 * ((2.5f - 2.0f * kShapeSlope) + x2 * (kShapeSlope - 1.5f)));
+  return x * (kShapeSlope + x2 * (kShapeCubic + x2 * kShapeQuintic));
 }
 
 // max(x, 0), exactly (x + |x| is 2x or 0), without the branch GCC emits for std::max.
 float PositivePart(float x) { return 0.5f * (x + std::fabs(x)); }
 
-float ClampFinite(float x, float lo, float hi, float fallback) {
-  return std::isfinite(x) ? std::clamp(x, lo, hi) : fallback;
+}  // namespace
+
+namespace idle_noise_layout {
+
+Shape MakeShape(const IdleNoiseParams& p) {
+  Shape c;
+  c.octaves = std::clamp(p.octaves, 1u, kIdleNoiseMaxOctaves);
+  const float gain = std::clamp(p.octave_gain, 0.0f, 1.0f);
+  float weight_sum = 0.0f, weight_sum2 = 0.0f;
+  for (uint32_t o = 0; o < c.octaves; ++o) {
+    c.weights[o] = std::pow(gain, static_cast<float>(o));
+    weight_sum += c.weights[o];
+    weight_sum2 += c.weights[o] * c.weights[o];
+  }
+  // The channels that sum all octaves are normalised to [-1, 1]; those that read the
+  // first octave only (their detail would not show) are scaled to the same RMS as the
+  // octave sum (octaves are independent), so that they keep their typical amplitude.
+  for (int k = 0; k < kLanes; ++k) {
+    c.norm[k] = k < kDetailChannels ? 1.0f / weight_sum : std::sqrt(weight_sum2) / weight_sum;
+  }
+  // Each lane's peak (the face's are applied after the left/right mix).
+  for (int k = 0; k < 3; ++k) {
+    c.peak[kHead + k] = p.head_rad[k];
+    c.peak[kNeck + k] = p.neck_rad[k];
+    c.peak[kChest + k] = p.chest_rad[k];
+    c.peak[kLeftShoulder + k] = p.shoulder_rad[k];
+    c.peak[kRightShoulder + k] = p.shoulder_rad[k];
+  }
+  for (int k : {kBrow, kMouth, kBrowLeft, kBrowRight, kMouthLeft, kMouthRight}) c.peak[k] = 1.0f;
+  c.body_ratio = std::clamp(double{p.body_frequency_ratio}, 0.05, 20.0);
+  c.asym = std::clamp(p.face_asymmetry, 0.0f, 1.0f);
+  c.base_hz = std::clamp(double{p.base_frequency_hz}, 0.0, 10.0);
+  c.brow_up_peak = std::max(p.brow_inner_up, 0.0f);
+  c.brow_down_peak = std::max(p.brow_down, 0.0f);
+  c.smile_peak = std::max(p.mouth_smile, 0.0f);
+  return c;
 }
 
-// Channels in the order of IdleNoiseState::phase: first those that move at the head's
-// speed (head, neck, face), then the slower trunk (chest, shoulders). The first 4 (the
-// head, and the brow signal both sides share) sum all octaves; the others, a fraction of
-// a degree or a few percent of a weight, read the first octave only: their detail would
-// not show, and would cost as much again.
-enum Channel : int {
-  kHead = 0,
-  kBrow = 3,
-  kNeck = 4,
-  kMouth = 7,
-  kBrowLeft = 8,
-  kBrowRight = 9,
-  kMouthLeft = 10,
-  kMouthRight = 11,
-  kChest = 12,
-  kLeftShoulder = 15,
-  kRightShoulder = 18,
-};
-constexpr int kHeadSpeedChannels = kChest;
-constexpr int kDetailChannels = 4;  // one vector
-// The trunk's 9 channels padded to whole 4-channel vectors (the last lanes are computed
-// and unused): cheaper than a scalar tail, and the phases are padded to match.
-constexpr int kBodyLanes = 12;
-constexpr int kLanes = kChest + kBodyLanes;
-static_assert(kRightShoulder + 3 == kIdleNoiseChannelCount);
-static_assert(kLanes == sizeof(IdleNoiseState::phase) / sizeof(float));
-static_assert(kHeadSpeedChannels <= kNoiseChannelsPerHash);
-static_assert(kBodyLanes <= kNoiseChannelsPerHash);
-
-// Noise streams of a character's key: one per speed group and octave.
-constexpr uint64_t kHeadStream = 0;  // + octave
-constexpr uint64_t kBodyStream = kIdleNoiseMaxOctaves;
-
-}  // namespace
+}  // namespace idle_noise_layout
 
 IdleNoiseState MakeIdleNoiseState(uint64_t seed, const IdleNoiseParams& /*params*/) {
   IdleNoiseState s;
@@ -96,54 +82,28 @@ bool IdleNoiseJob::Validate() const {
 
 bool IdleNoiseJob::Run() const {
   if (!Validate()) return false;
-  const IdleNoiseParams& p = *params;
+  const Shape shape = MakeShape(*params);
   const float step = std::min(dt, kIdleNoiseMaxStep);
-  const uint32_t octaves = std::clamp(p.octaves, 1u, kIdleNoiseMaxOctaves);
-  const float gain = std::clamp(p.octave_gain, 0.0f, 1.0f);
-  float weights[kIdleNoiseMaxOctaves] = {};
-  float weight_sum = 0.0f, weight_sum2 = 0.0f;
-  for (uint32_t o = 0; o < octaves; ++o) {
-    weights[o] = std::pow(gain, static_cast<float>(o));
-    weight_sum += weights[o];
-    weight_sum2 += weights[o] * weights[o];
-  }
-  // The channels that sum all octaves are normalised to [-1, 1]; those that read the
-  // first octave only (their detail would not show) are scaled to the same RMS as the
-  // octave sum (octaves are independent), so that they keep their typical amplitude.
-  float norm[kLanes];
-  for (int c = 0; c < kLanes; ++c) {
-    norm[c] = c < kDetailChannels ? 1.0f / weight_sum : std::sqrt(weight_sum2) / weight_sum;
-  }
-  // Each lane's peak (the face's are applied after the left/right mix).
-  float peak[kLanes] = {};
-  for (int k = 0; k < 3; ++k) {
-    peak[kHead + k] = p.head_rad[k];
-    peak[kNeck + k] = p.neck_rad[k];
-    peak[kChest + k] = p.chest_rad[k];
-    peak[kLeftShoulder + k] = p.shoulder_rad[k];
-    peak[kRightShoulder + k] = p.shoulder_rad[k];
-  }
-  for (int c : {kBrow, kMouth, kBrowLeft, kBrowRight, kMouthLeft, kMouthRight}) peak[c] = 1.0f;
-  const double body_ratio = std::clamp(double{p.body_frequency_ratio}, 0.05, 20.0);
-  const float asym = std::clamp(p.face_asymmetry, 0.0f, 1.0f);
-  const double base_hz = std::clamp(double{p.base_frequency_hz}, 0.0, 10.0);
-  const float brow_up_peak = std::max(p.brow_inner_up, 0.0f);
-  const float brow_down_peak = std::max(p.brow_down, 0.0f);
-  const float smile_peak = std::max(p.mouth_smile, 0.0f);
+  const uint32_t octaves = shape.octaves;
+  const float* weights = shape.weights;
+  const float* norm = shape.norm;
+  const float* peak = shape.peak;
+  const float asym = shape.asym;
 
   for (size_t i = 0; i < states.size(); ++i) {
     IdleNoiseState& s = states[i];
     const IdleNoiseDrives& d = drives[i];
-    const float amp = ClampFinite(d.amplitude, 0.0f, 5.0f, 1.0f);
-    const double freq = ClampFinite(d.frequency_scale, 0.1f, 5.0f, 1.0f);
-    s.s += double{step} * base_hz * freq * kCellsPerCycle;
+    const Drives drive = ReadDrives(d);
+    const float amp = drive.amplitude;
+    const double freq = drive.frequency;
+    s.s += double{step} * shape.base_hz * freq * kCellsPerCycle;
 
     // First octave of every channel, then the finer octaves (each at double the
     // frequency) of the first kDetailChannels. Each call is one vector loop.
     float sum[kLanes] = {};
     AddGradientNoise<kHeadSpeedChannels>(s.hashes[0], s.key, kHeadStream, s.s, s.phase, 1.0f,
                                          sum);
-    AddGradientNoise<kBodyLanes>(s.hashes[1], s.key, kBodyStream, s.s * body_ratio,
+    AddGradientNoise<kBodyLanes>(s.hashes[1], s.key, kBodyStream, s.s * shape.body_ratio,
                                  s.phase + kChest, 1.0f, sum + kChest);
     // (The finer octaves' phases: see kOctavePhaseShift.)
     float phase[kDetailChannels];
@@ -178,15 +138,15 @@ bool IdleNoiseJob::Run() const {
     const float mouth_l = mouth + (v[kMouthLeft] - mouth) * asym;
     const float mouth_r = mouth + (v[kMouthRight] - mouth) * asym;
     // (amp is folded into the face lanes already; the face's own multiplier comes here.)
-    const float face_amp = ClampFinite(d.face_amplitude, 0.0f, 5.0f, 1.0f);
+    const float face_amp = drive.face_amplitude;
     auto weight = [face_amp](float face_peak, float x) {
       return std::min(face_amp * face_peak * PositivePart(x), 1.0f);  // all factors >= 0
     };
-    out.brow_inner_up = weight(brow_up_peak, brow);
-    out.brow_down_left = weight(brow_down_peak, -brow_l);
-    out.brow_down_right = weight(brow_down_peak, -brow_r);
-    out.mouth_smile_left = weight(smile_peak, mouth_l);
-    out.mouth_smile_right = weight(smile_peak, mouth_r);
+    out.brow_inner_up = weight(shape.brow_up_peak, brow);
+    out.brow_down_left = weight(shape.brow_down_peak, -brow_l);
+    out.brow_down_right = weight(shape.brow_down_peak, -brow_r);
+    out.mouth_smile_left = weight(shape.smile_peak, mouth_l);
+    out.mouth_smile_right = weight(shape.smile_peak, mouth_r);
   }
   return true;
 }
