@@ -169,26 +169,27 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
 }
 
 void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& breathing,
-                     const animation::GripOutput& grip, const animation::IdleNoiseOutput& noise,
-                     bool fingers, const PoseRefs& pose) {
+                     const animation::GripOutput& grip, const IdleNoiseBlock& noise,
+                     int noise_lane, bool fingers, const PoseRefs& pose) {
   auto slot = [&](BoneRole r) { return body.slot[static_cast<int>(r)]; };
+  auto n = [&](int row) { return noise.now[row][noise_lane]; };
   pose.scales[body.breastbone_move] =
       glm::vec3(breathing.breastbone_scale[0], breathing.breastbone_scale[1],
                 breathing.breastbone_scale[2]);
   pose.rotations[slot(BoneRole::kChest)] =
       SmallRotationIn(body.chest_axes, body.chest_axes_identity != 0,
-                      noise.chest_rad[0] + breathing.chest_pitch_rad, noise.chest_rad[1],
-                      noise.chest_rad[2]);
+                      n(kNoiseChest) + breathing.chest_pitch_rad, n(kNoiseChest + 1),
+                      n(kNoiseChest + 2));
   const int16_t ls = slot(BoneRole::kLeftShoulder);
   pose.translations[body.shoulder_move[0]] = breathing.shoulder_lift_m * body.shoulder_lift[0];
   pose.rotations[ls] = SmallRotationIn(body.shoulder_axes[0], body.shoulder_axes_identity[0] != 0,
-                                       noise.left_shoulder_rad[0], noise.left_shoulder_rad[1],
-                                       noise.left_shoulder_rad[2]);
+                                       n(kNoiseLeftShoulder), n(kNoiseLeftShoulder + 1),
+                                       n(kNoiseLeftShoulder + 2));
   const int16_t rs = slot(BoneRole::kRightShoulder);
   pose.translations[body.shoulder_move[1]] = breathing.shoulder_lift_m * body.shoulder_lift[1];
   pose.rotations[rs] = SmallRotationIn(body.shoulder_axes[1], body.shoulder_axes_identity[1] != 0,
-                                       noise.right_shoulder_rad[0], noise.right_shoulder_rad[1],
-                                       noise.right_shoulder_rad[2]);
+                                       n(kNoiseRightShoulder), n(kNoiseRightShoulder + 1),
+                                       n(kNoiseRightShoulder + 2));
   // The neck and head (with their noise) are the gaze stage's: it turns them and scales
   // their noise down while the character tracks a target.
   if (!fingers) return;

@@ -9,6 +9,7 @@
 #include "enliven/mood/drive_mapping.h"
 #include "enliven/mood/profile.h"
 #include "enliven/runtime/expression_channels.h"
+#include "idle_noise_pass.h"
 #include "slow_channels.h"
 
 namespace enliven::runtime {
@@ -41,6 +42,7 @@ int AcquireBit(std::atomic<uint32_t>& busy, uint32_t count) {
 CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
     : hooks_(hooks),
       capacity_(std::min(capacity, kMaxCapacity)),
+      noise_shape_(animation::idle_noise_layout::MakeShape(noise_params_)),
       slot_generation_(HookAllocator<uint32_t>(hooks)),
       slot_dense_(HookAllocator<uint32_t>(hooks)),
       free_slots_(HookAllocator<uint32_t>(hooks)),
@@ -58,13 +60,11 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
       breathing_out_(HookAllocator<animation::BreathingOutput>(hooks)),
       grip_(HookAllocator<animation::GripState>(hooks)),
       grip_out_(HookAllocator<animation::GripOutput>(hooks)),
-      noise_(HookAllocator<animation::IdleNoiseState>(hooks)),
-      noise_out_(HookAllocator<animation::IdleNoiseOutput>(hooks)),
+      noise_(HookAllocator<IdleNoiseBlock>(hooks)),
       slow_period_(kSlowPeriod),
       slow_left_(HookAllocator<float>(hooks)),
       slow_span_(HookAllocator<float>(hooks)),
       grip_dt_(HookAllocator<float>(hooks)),
-      noise_to_(HookAllocator<animation::IdleNoiseOutput>(hooks)),
       fingers_stale_(HookAllocator<uint8_t>(hooks)),
       drives_stale_(HookAllocator<uint8_t>(hooks)),
       grip_check_(HookAllocator<uint8_t>(hooks)),
@@ -98,12 +98,10 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
   breathing_out_.reserve(capacity_);
   grip_.reserve(capacity_);
   grip_out_.reserve(capacity_);
-  noise_.reserve(capacity_);
-  noise_out_.reserve(capacity_);
+  noise_.reserve((capacity_ + kNoiseBlock - 1) / kNoiseBlock);
   slow_left_.reserve(capacity_);
   slow_span_.reserve(capacity_);
   grip_dt_.reserve(capacity_);
-  noise_to_.reserve(capacity_);
   fingers_stale_.reserve(capacity_);
   drives_stale_.reserve(capacity_);
   grip_check_.reserve(capacity_);
@@ -169,14 +167,14 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   breathing_out_.push_back(animation::BreathingOutput{});
   grip_.push_back(animation::MakeGripState(seed, grip_params_));
   grip_out_.push_back(animation::GripOutput{});
-  noise_.push_back(animation::MakeIdleNoiseState(seed, noise_params_));
-  noise_out_.push_back(animation::IdleNoiseOutput{});
+  if (dense % kNoiseBlock == 0) noise_.push_back(IdleNoiseBlock{});
+  SetNoiseLane(animation::MakeIdleNoiseState(seed, noise_params_), noise_[dense / kNoiseBlock],
+               static_cast<int>(dense % kNoiseBlock));
   // Staggered: characters made together run their slow channels in four turns, in runs
   // of 16 neighbours (a job call serves a run).
   slow_left_.push_back(slow_period_ * static_cast<float>(1 + ((dense >> 4) & 3)) / 4.0f);
   slow_span_.push_back(slow_left_.back());
   grip_dt_.push_back(0.0f);
-  noise_to_.push_back(animation::IdleNoiseOutput{});
   fingers_stale_.push_back(1);
   drives_stale_.push_back(1);
   grip_check_.push_back(1);
@@ -213,12 +211,16 @@ void CharacterPool::Destroy(uint32_t dense) {
   SwapRemove(breathing_out_, dense);
   SwapRemove(grip_, dense);
   SwapRemove(grip_out_, dense);
-  SwapRemove(noise_, dense);
-  SwapRemove(noise_out_, dense);
+  {  // The last character's noise into lane `dense`, then the last block goes if empty.
+    const uint32_t last = static_cast<uint32_t>(dense_slot_.size());  // (already removed)
+    if (dense != last)
+      CopyNoiseLane(noise_[last / kNoiseBlock], static_cast<int>(last % kNoiseBlock),
+                    noise_[dense / kNoiseBlock], static_cast<int>(dense % kNoiseBlock));
+    if (last % kNoiseBlock == 0) noise_.pop_back();
+  }
   SwapRemove(slow_left_, dense);
   SwapRemove(slow_span_, dense);
   SwapRemove(grip_dt_, dense);
-  SwapRemove(noise_to_, dense);
   SwapRemove(fingers_stale_, dense);
   SwapRemove(drives_stale_, dense);
   SwapRemove(grip_check_, dense);
@@ -269,9 +271,11 @@ bool CharacterPool::Update(uint32_t first, uint32_t count, float dt) {
 void CharacterPool::UpdateInSlot(uint32_t first, uint32_t count, float dt, int update_slot) {
   // Each group of characters goes through every stage before the next group starts, so
   // what one stage writes is still in cache when the next reads it (a stage sweeping all
-  // 10 000 characters first left ~3 KB each to fetch again).
-  for (uint32_t g = first; g < first + count; g += kUpdateGroup) {
-    const uint32_t n = std::min(kUpdateGroup, first + count - g);
+  // 10 000 characters first left ~3 KB each to fetch again). Groups end on multiples of
+  // kUpdateGroup, so that a range starting mid-block cuts the column blocks of 8 (gaze
+  // eyes, idle noise) at its ends only.
+  for (uint32_t g = first, n = 0; g < first + count; g += n) {
+    n = GroupAt(g, first + count);
     RunMoodStage(g, n, dt);
     RunBodyStage(g, n, dt);
     RunGazeStage(g, n, dt);
@@ -298,8 +302,8 @@ const char* CharacterPool::StageName(Stage stage) {
 bool CharacterPool::RunStageAlone(Stage stage, uint32_t first, uint32_t count, float dt) {
   const int slot = AcquireUpdateSlot();
   if (slot < 0) return false;
-  for (uint32_t g = first; g < first + count; g += kUpdateGroup) {
-    const uint32_t n = std::min(kUpdateGroup, first + count - g);
+  for (uint32_t g = first, n = 0; g < first + count; g += n) {
+    n = GroupAt(g, first + count);
     switch (stage) {
       case Stage::kMood: RunMoodStage(g, n, dt); break;
       case Stage::kBody: RunBodyStage(g, n, dt); break;
@@ -382,19 +386,32 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
   // noise now); in between, each frame moves the noise its share (dt of the seconds that
   // were left) of the way on: a straight line to the run's value, as a blend from the last
   // run's, without keeping that one.
-  ForEachDueRun(
-      first, count, noise_due,
-      [&](uint32_t b, uint32_t e) {
-        for (uint32_t i = b; i < e; ++i) noise_out_[i] = noise_to_[i];
-        animation::IdleNoiseJob{slow_span_[b], &noise_params_, Slice(noise_drives_, b, e - b),
-                                Slice(noise_, b, e - b), Slice(noise_to_, b, e - b)}
-            .Run();
-      },
-      slow_span_.data());
-  for (uint32_t i = first; i < first + count; ++i) {
-    // Not due: more than half a frame was left, so the share is below 1 (0 for dt 0).
-    if (noise_due[i - first]) continue;
-    BlendNoise(noise_out_[i], noise_to_[i], dt / (slow_left_[i] + dt), &noise_out_[i]);
+  //
+  // In columns of 8 neighbours (idle_noise_pass.h): a block's due lanes move on one by
+  // one, then all 8 are computed at once. A block the range cuts runs on a copy of its
+  // lanes in the range (another thread may be running the rest).
+  for (uint32_t b = first / kNoiseBlock; b * kNoiseBlock < first + count; ++b) {
+    const uint32_t base = b * kNoiseBlock;
+    const uint32_t lo = std::max(first, base);
+    const uint32_t hi = std::min(first + count, base + kNoiseBlock);
+    NoiseFrame frame;
+    bool any_due = false;
+    for (uint32_t i = lo; i < hi; ++i) {
+      const auto l = static_cast<int>(i - base);
+      if (noise_due[i - first]) {
+        frame.due[l] = 1;
+        AdvanceNoiseLane(noise_[b], l, noise_shape_, noise_drives_[i], slow_span_[i]);
+        any_due = true;
+      } else {
+        // More than half a frame was left, so the share is below 1 (0 for dt 0).
+        frame.share[l] = dt / (slow_left_[i] + dt);
+      }
+    }
+    if (lo == base && hi == base + kNoiseBlock)
+      RunNoiseBlock(noise_[b], noise_shape_, frame, any_due);
+    else
+      RunNoiseLanes(noise_[b], static_cast<int>(lo - base), static_cast<int>(hi - base),
+                    noise_shape_, frame);
   }
   for (uint32_t i = first; i < first + count; ++i) {
     const auto lod = static_cast<Lod>(lod_[i]);
@@ -402,7 +419,8 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
     const PoseRefs& pose = refs_[i];
     // The fingers only when the grip moved (or the tier brought them back).
     const bool fingers = lod == Lod::kFull && (grip_due[i - first] || fingers_stale_[i]);
-    ComposeBodyPose(pose.rig->body, breathing_out_[i], grip_out_[i], noise_out_[i], fingers, pose);
+    ComposeBodyPose(pose.rig->body, breathing_out_[i], grip_out_[i], noise_[i / kNoiseBlock],
+                    static_cast<int>(i % kNoiseBlock), fingers, pose);
     if (fingers) fingers_stale_[i] = 0;
   }
 }
@@ -411,7 +429,7 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
 //    which the blink stage starts in this same frame.
 void CharacterPool::RunGazeStage(uint32_t first, uint32_t count, float dt) {
   gaze_.Run(first, count, dt, std::span<const PoseRefs>(refs_.data(), refs_.size()),
-            std::span<const animation::IdleNoiseOutput>(noise_out_.data(), noise_out_.size()),
+            std::span<const IdleNoiseBlock>(noise_.data(), noise_.size()),
             std::span<uint8_t>(shift_blink_.data(), shift_blink_.size()),
             std::span<const uint8_t>(lod_.data(), lod_.size()));
 }
@@ -528,12 +546,13 @@ void CharacterPool::WriteFace(uint32_t i, bool base) {
   }
   auto index = [&](MorphChannel c) { return at[static_cast<int>(c)]; };
   auto add = [&](MorphChannel c, float mood, float v) { w[index(c)] = std::min(mood + v, 1.0f); };
-  const animation::IdleNoiseOutput& n = noise_out_[i];
-  add(MorphChannel::kBrowInnerUp, r.brow_inner_up, n.brow_inner_up);
-  add(MorphChannel::kBrowDownLeft, r.brow_down[0], n.brow_down_left);
-  add(MorphChannel::kBrowDownRight, r.brow_down[1], n.brow_down_right);
-  add(MorphChannel::kMouthSmileLeft, r.smile[0], n.mouth_smile_left);
-  add(MorphChannel::kMouthSmileRight, r.smile[1], n.mouth_smile_right);
+  const IdleNoiseBlock& noise = noise_[i / kNoiseBlock];
+  const auto n = [&, lane = i % kNoiseBlock](int row) { return noise.now[row][lane]; };
+  add(MorphChannel::kBrowInnerUp, r.brow_inner_up, n(kNoiseBrowInnerUp));
+  add(MorphChannel::kBrowDownLeft, r.brow_down[0], n(kNoiseBrowDownLeft));
+  add(MorphChannel::kBrowDownRight, r.brow_down[1], n(kNoiseBrowDownRight));
+  add(MorphChannel::kMouthSmileLeft, r.smile[0], n(kNoiseSmileLeft));
+  add(MorphChannel::kMouthSmileRight, r.smile[1], n(kNoiseSmileRight));
   // The lids rest where mood and gaze put them (each lowers them independently); a blink
   // closes the rest of the way, attenuated by expressions that already close the eyes
   // (VRM's overrideBlink "blend"), and never past 1.

@@ -15,10 +15,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 
 #include "enliven/animation/grip.h"
-#include "enliven/animation/idle_noise.h"
 
 namespace enliven::runtime {
 
@@ -60,18 +58,6 @@ void ForEachDueRun(uint32_t first, uint32_t count, const uint8_t* due, Fn fn,
     fn(i, j);
     i = j;
   }
-}
-
-/// a + (b - a) * t, field by field (`out` may be `a`).
-inline void BlendNoise(const animation::IdleNoiseOutput& a, const animation::IdleNoiseOutput& b,
-                       float t, animation::IdleNoiseOutput* out) {
-  constexpr int kFloats = sizeof(animation::IdleNoiseOutput) / sizeof(float);
-  static_assert(sizeof(animation::IdleNoiseOutput) == kFloats * sizeof(float));
-  float fa[kFloats], fb[kFloats], fo[kFloats];
-  std::memcpy(fa, &a, sizeof(fa));
-  std::memcpy(fb, &b, sizeof(fb));
-  for (int k = 0; k < kFloats; ++k) fo[k] = fa[k] + (fb[k] - fa[k]) * t;
-  std::memcpy(out, fo, sizeof(fo));
 }
 
 }  // namespace enliven::runtime

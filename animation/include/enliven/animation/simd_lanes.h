@@ -26,10 +26,22 @@
 
 namespace enliven::simd {
 
+/// 32-bit integer lanes beside the float ones (the noise's hash bits): load, and, xor,
+/// negate, and the conversions to and from float that static_cast does on int32_t.
+struct U1 {
+  uint32_t v;
+  static U1 Load(const uint32_t* p) { return {*p}; }
+  static U1 Set(uint32_t x) { return {x}; }
+  friend U1 operator&(U1 a, U1 b) { return {a.v & b.v}; }
+  friend U1 operator^(U1 a, U1 b) { return {a.v ^ b.v}; }
+  friend U1 Negate(U1 a) { return {0u - a.v}; }
+};
+
 /// One lane: plain floats (the fallback, and the reference the wide types must equal).
 struct F1 {
   static constexpr int kWidth = 1;
   using Mask = bool;
+  using U = U1;
   float v;
   static F1 Load(const float* p) { return {*p}; }
   static F1 Set(float x) { return {x}; }
@@ -46,13 +58,29 @@ struct F1 {
   friend F1 Abs(F1 a) { return {std::fabs(a.v)}; }
   friend F1 Sqrt(F1 a) { return {std::sqrt(a.v)}; }
   static bool MaskFrom(const uint8_t* p) { return *p != 0; }
+  /// static_cast<float>(static_cast<int32_t>(u)).
+  static F1 FromInt(U1 u) { return {static_cast<float>(static_cast<int32_t>(u.v))}; }
+  /// static_cast<int32_t>(a) (truncation), as bits.
+  friend U1 Truncate(F1 a) { return {static_cast<uint32_t>(static_cast<int32_t>(a.v))}; }
 };
 inline bool And(bool a, bool b) { return a && b; }
 inline bool Not(bool a) { return !a; }
 
 #if defined(__SSE2__)
+struct U4 {
+  __m128i v;
+  static U4 Load(const uint32_t* p) {
+    return {_mm_loadu_si128(reinterpret_cast<const __m128i*>(p))};
+  }
+  static U4 Set(uint32_t x) { return {_mm_set1_epi32(static_cast<int>(x))}; }
+  friend U4 operator&(U4 a, U4 b) { return {_mm_and_si128(a.v, b.v)}; }
+  friend U4 operator^(U4 a, U4 b) { return {_mm_xor_si128(a.v, b.v)}; }
+  friend U4 Negate(U4 a) { return {_mm_sub_epi32(_mm_setzero_si128(), a.v)}; }
+};
+
 struct F4 {
   static constexpr int kWidth = 4;
+  using U = U4;
   struct Mask {
     __m128 m;
   };
@@ -80,6 +108,8 @@ struct F4 {
     const __m128i b = _mm_setr_epi32(p[0], p[1], p[2], p[3]);
     return {_mm_castsi128_ps(_mm_cmpgt_epi32(b, _mm_setzero_si128()))};
   }
+  static F4 FromInt(U4 u) { return {_mm_cvtepi32_ps(u.v)}; }
+  friend U4 Truncate(F4 a) { return {_mm_cvttps_epi32(a.v)}; }
 };
 inline F4::Mask And(F4::Mask a, F4::Mask b) { return {_mm_and_ps(a.m, b.m)}; }
 inline F4::Mask Not(F4::Mask a) {
@@ -88,6 +118,19 @@ inline F4::Mask Not(F4::Mask a) {
 #endif
 
 #if defined(__AVX__)
+#if defined(__AVX2__)
+struct U8 {
+  __m256i v;
+  static U8 Load(const uint32_t* p) {
+    return {_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p))};
+  }
+  static U8 Set(uint32_t x) { return {_mm256_set1_epi32(static_cast<int>(x))}; }
+  friend U8 operator&(U8 a, U8 b) { return {_mm256_and_si256(a.v, b.v)}; }
+  friend U8 operator^(U8 a, U8 b) { return {_mm256_xor_si256(a.v, b.v)}; }
+  friend U8 Negate(U8 a) { return {_mm256_sub_epi32(_mm256_setzero_si256(), a.v)}; }
+};
+#endif
+
 struct F8 {
   static constexpr int kWidth = 8;
   struct Mask {
@@ -115,6 +158,11 @@ struct F8 {
     const __m256i b = _mm256_setr_epi32(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]);
     return {_mm256_castsi256_ps(_mm256_cmpgt_epi32(b, _mm256_setzero_si256()))};
   }
+#if defined(__AVX2__)
+  using U = U8;
+  static F8 FromInt(U8 u) { return {_mm256_cvtepi32_ps(u.v)}; }
+  friend U8 Truncate(F8 a) { return {_mm256_cvttps_epi32(a.v)}; }
+#endif
 };
 inline F8::Mask And(F8::Mask a, F8::Mask b) { return {_mm256_and_ps(a.m, b.m)}; }
 inline F8::Mask Not(F8::Mask a) {

@@ -17,6 +17,7 @@
 #include "enliven/animation/grip.h"
 #include "enliven/animation/idle_noise.h"
 #include "enliven/animation/rig.h"
+#include "enliven/runtime/noise_columns.h"
 #include "enliven/runtime/pose_buffers.h"
 
 namespace enliven::runtime {
@@ -61,10 +62,11 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
 /// Writes the offsets of the bones the body controllers own into `pose` (whose bones are
 /// the driven bones plus the scratch slot that unbound roles write to): the breastbone's
 /// scale, the shoulders' translation, rotations. Without `fingers` the finger joints are
-/// left as they are (ENL_LOD_NO_FINGERS).
+/// left as they are (ENL_LOD_NO_FINGERS). The idle noise is this frame's of lane
+/// `noise_lane` of `noise`.
 void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& breathing,
-                     const animation::GripOutput& grip, const animation::IdleNoiseOutput& noise,
-                     bool fingers, const PoseRefs& pose);
+                     const animation::GripOutput& grip, const IdleNoiseBlock& noise,
+                     int noise_lane, bool fingers, const PoseRefs& pose);
 
 /// Puts the bones ComposeBodyPose writes back to rest: only the fingers, or all of them
 /// (breastbone, chest, shoulders, fingers). For the levels of detail that stop writing them.

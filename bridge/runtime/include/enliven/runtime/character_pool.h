@@ -8,6 +8,7 @@
 // Handles map to dense indices through a slot table with generations, so destroyed
 // handles are detected and destroying swaps the last character into the hole.
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
@@ -25,6 +26,7 @@
 #include "enliven/runtime/allocator.h"
 #include "enliven/runtime/gaze_stage.h"
 #include "enliven/runtime/mood_stage.h"
+#include "enliven/runtime/noise_columns.h"
 #include "enliven/runtime/pose_buffers.h"
 #include "enliven/runtime/rig_entry.h"
 
@@ -159,6 +161,11 @@ class CharacterPool {
   /// Characters per group that goes through all the stages at once (the group's state,
   /// a few hundred bytes each, stays in L2).
   static constexpr uint32_t kUpdateGroup = 64;
+  /// Characters in the group starting at g of a range ending at `end`: up to the next
+  /// multiple of kUpdateGroup.
+  static uint32_t GroupAt(uint32_t g, uint32_t end) {
+    return std::min(end, (g / kUpdateGroup + 1) * kUpdateGroup) - g;
+  }
   // The stages of one frame, in order; each reads what the ones before it wrote.
   void RunMoodStage(uint32_t first, uint32_t count, float dt);
   void RunBodyStage(uint32_t first, uint32_t count, float dt);
@@ -185,6 +192,7 @@ class CharacterPool {
   animation::BreathingParams breathing_params_;
   animation::GripParams grip_params_;
   animation::IdleNoiseParams noise_params_;
+  animation::idle_noise_layout::Shape noise_shape_;  ///< What the noise pass reads of its params.
   std::atomic<uint32_t> busy_updates_{0};  // one bit per running Update
 
   // Slot table. A handle id is (generation << kSlotBits) | (slot + 1): never 0, and a
@@ -208,14 +216,12 @@ class CharacterPool {
   Vec<animation::BreathingOutput> breathing_out_;
   Vec<animation::GripState> grip_;
   Vec<animation::GripOutput> grip_out_;
-  Vec<animation::IdleNoiseState> noise_;
-  Vec<animation::IdleNoiseOutput> noise_out_;  ///< This frame's, on its way to noise_to_.
+  Vec<IdleNoiseBlock> noise_;  ///< Character i in lane i % 8 of block i / 8.
   // The slow channels' schedule (slow_channels.h).
   float slow_period_;
   Vec<float> slow_left_;   ///< Seconds until the next run of the slow channels.
   Vec<float> slow_span_;   ///< Seconds from the last run to the next (the noise's step).
   Vec<float> grip_dt_;     ///< Seconds since the grip last ran.
-  Vec<animation::IdleNoiseOutput> noise_to_;  ///< The noise one span after the last run.
   Vec<uint8_t> fingers_stale_;  ///< Write the fingers at the next full frame.
   /// An input of the drives was handed out for writing (Marked): recompute them.
   Vec<uint8_t> drives_stale_;
