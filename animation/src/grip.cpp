@@ -5,32 +5,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "enliven/animation/grip_layout.h"
 #include "enliven/animation/noise.h"
 #include "enliven/animation/random.h"
 
 namespace enliven::animation {
 namespace {
 
-// 1D gradient noise along time (noise.h). It makes ~0.75 mean-crossing cycles per
-// lattice cell (see idle_noise.cpp), so a channel of f Hz moves f / 0.75 cells a second.
-constexpr double kCellsPerCycle = 1.0 / 0.75;
-
-// Noise streams of a character's key.
-constexpr uint64_t kFingerStream = 0;
-constexpr uint64_t kWanderStream = 1;
-constexpr uint64_t kCycleStream = 2;  // + hand
-
-// Finger noise lanes: [hand * 5 + finger], padded to whole 4-channel vectors.
-constexpr int kFingerLanes = 2 * kGripFingerCount + 2;
-static_assert(kFingerLanes == sizeof(GripState::finger_phase) / sizeof(float));
-// Grip lanes of one hand: the five fingers, the hand's own effective tension (no bias,
-// no finger wander), and padding to two whole vectors.
-constexpr int kGripLanes = 8;
-constexpr int kEffectiveLane = kGripFingerCount;
-
-float ClampFinite(float x, float lo, float hi, float fallback) {
-  return std::isfinite(x) ? std::clamp(x, lo, hi) : fallback;
-}
+using namespace grip_layout;  // NOLINT: the job is written in the layout's names
 
 // max(x, 0) and min(x, 1) with no branch: GCC compiles std::max/min of floats to
 // branches here, which mispredict on noisy values and keep the lanes from vectorising.
@@ -39,8 +21,6 @@ float ClampFinite(float x, float lo, float hi, float fallback) {
 float PositivePart(float x) { return 0.5f * (x + std::fabs(x)); }
 float AtMostOne(float x) { return 1.0f - PositivePart(1.0f - x); }
 float Clamp01(float x) { return AtMostOne(PositivePart(x)); }
-// For the parameters, once per job.
-float ClampParam01(float x) { return std::clamp(x, 0.0f, 1.0f); }
 
 }  // namespace
 
@@ -69,37 +49,20 @@ bool GripJob::Validate() const {
 
 bool GripJob::Run() const {
   if (!Validate()) return false;
-  const GripParams& p = *params;
+  const Shape shape = MakeShape(*params);
   const float step = std::min(dt, kGripMaxStep);
-  const float alpha = p.response_s > 0.0f ? 1.0f - std::exp(-step / p.response_s) : 1.0f;
-  // Each fidget amplitude is capped at 0.3, so together they stay below 1: the free
-  // tension then rises strictly with the drive (slope >= 1 - 0.9 (1 - rest) > 0), which is
-  // what keeps the curl monotonic in tension whatever the noise does.
-  const float cycle_amp = std::clamp(p.cycle_amplitude, 0.0f, 0.3f);
-  const float noise_amp = std::clamp(p.noise_amplitude, 0.0f, 0.3f);
-  const float finger_amp = std::clamp(p.finger_noise_amplitude, 0.0f, 0.3f);
-  const float rest = ClampParam01(p.rest_motion_share);
-  const float influence = ClampParam01(p.hold_influence);
-  const float margin = ClampParam01(p.hold_open_margin);
-  const double wander_rate = double{p.noise_hz} * kCellsPerCycle;
-  const double finger_rate = double{p.finger_noise_hz} * kCellsPerCycle;
-  // Per grip lane: its bias and the weight of its finger's own wander.
-  float lane_bias[kGripLanes] = {};
-  float lane_finger_amp[kGripLanes] = {};
-  for (int f = 0; f < kGripFingerCount; ++f) {
-    lane_bias[f] = p.finger_bias[f];
-    lane_finger_amp[f] = finger_amp;
-  }
-  // Curl = base + span * grip, per finger and joint.
-  float base[kGripFingerCount][kGripJointCount], span[kGripFingerCount][kGripJointCount];
-  for (int f = 0; f < kGripFingerCount; ++f) {
-    const float* lo = f == 0 ? p.thumb_base_rad : p.finger_base_rad;
-    const float* hi = f == 0 ? p.thumb_max_rad : p.finger_max_rad;
-    for (int j = 0; j < kGripJointCount; ++j) {
-      base[f][j] = lo[j];
-      span[f][j] = hi[j] - lo[j];
-    }
-  }
+  const float alpha = Alpha(shape, step);
+  const float cycle_amp = shape.cycle_amp;
+  const float noise_amp = shape.noise_amp;
+  const float rest = shape.rest;
+  const float influence = shape.influence;
+  const float margin = shape.margin;
+  const double wander_rate = shape.wander_rate;
+  const double finger_rate = shape.finger_rate;
+  const float* lane_bias = shape.lane_bias;
+  const float* lane_finger_amp = shape.lane_finger_amp;
+  const auto& base = shape.base;
+  const auto& span = shape.span;
 
   for (size_t i = 0; i < states.size(); ++i) {
     GripState& s = states[i];
