@@ -3,26 +3,15 @@
 #include "enliven/runtime/body_pose.h"
 
 #include <cmath>
-#include <cstring>
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "enliven/animation/noise.h"
 #include "enliven/runtime/pose_math.h"
 
 namespace enliven::runtime {
 namespace {
 
 using animation::BoneRole;
-
-// sin and cos of a half curl angle, |x| <= 1 rad (curls stay under 115 degrees). Taylor
-// series to x^7 / x^8: error under 1e-6, where std::sin/std::cos cost most of this pass
-// (18 finger joints per character per frame).
-inline void HalfAngleSinCos(float x, float* s, float* c) {
-  const float x2 = x * x;
-  *s = x * (1.0f - x2 * (1.0f / 6.0f - x2 * (1.0f / 120.0f - x2 * (1.0f / 5040.0f))));
-  *c = 1.0f - x2 * (0.5f - x2 * (1.0f / 24.0f - x2 * (1.0f / 720.0f - x2 * (1.0f / 40320.0f))));
-}
 
 struct FingerRole {
   BoneRole role;
@@ -169,10 +158,10 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
 }
 
 void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& breathing,
-                     const animation::GripOutput& grip, const IdleNoiseBlock& noise,
-                     int noise_lane, bool fingers, const PoseRefs& pose) {
+                     const GripBlock& grip, const IdleNoiseBlock& noise, int lane, bool fingers,
+                     const PoseRefs& pose) {
   auto slot = [&](BoneRole r) { return body.slot[static_cast<int>(r)]; };
-  auto n = [&](int row) { return noise.now[row][noise_lane]; };
+  auto n = [&](int row) { return noise.now[row][lane]; };
   pose.scales[body.breastbone_move] =
       glm::vec3(breathing.breastbone_scale[0], breathing.breastbone_scale[1],
                 breathing.breastbone_scale[2]);
@@ -193,23 +182,12 @@ void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& 
   // The neck and head (with their noise) are the gaze stage's: it turns them and scales
   // their noise down while the character tracks a target.
   if (!fingers) return;
-  // sin/cos of every half curl as one vector loop over the whole grip output (the
-  // polynomial is most of this pass), then the bound joints' writes. The ring and little
-  // fingers' lanes are computed and dropped: cheaper than gathering the bound curls first,
-  // as the vector loads then wait on the gather's scalar stores, which queue behind the
-  // previous character's offset stores (measured: the pass took half as long again).
-  // (The loop pragma is noise.h's, for the same reason as there.)
-  constexpr int kCurls =
-      animation::kGripHandCount * animation::kGripFingerCount * animation::kGripJointCount;
-  static_assert(sizeof(grip.curl_rad) == kCurls * sizeof(float));
-  float curl[kCurls];
-  std::memcpy(curl, grip.curl_rad, sizeof(curl));
-  float sin_half[kCurls], cos_half[kCurls];
-  ENLIVEN_NOISE_VECTOR_LOOP
-  for (int k = 0; k < kCurls; ++k) HalfAngleSinCos(0.5f * curl[k], &sin_half[k], &cos_half[k]);
+  // Each bound joint's rotation about its bend axis, from the sine and cosine of its half
+  // curl, which the grip pass found with its run (grip_pass.h).
   for (const BodyBinding::FingerJoint& f : body.fingers) {
-    const float s = sin_half[f.curl];
-    pose.rotations[f.slot] = glm::quat(cos_half[f.curl], f.axis.x * s, f.axis.y * s, f.axis.z * s);
+    const float s = grip.sin_half[f.curl][lane];
+    pose.rotations[f.slot] =
+        glm::quat(grip.cos_half[f.curl][lane], f.axis.x * s, f.axis.y * s, f.axis.z * s);
   }
 }
 

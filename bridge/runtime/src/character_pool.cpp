@@ -9,6 +9,7 @@
 #include "enliven/mood/drive_mapping.h"
 #include "enliven/mood/profile.h"
 #include "enliven/runtime/expression_channels.h"
+#include "grip_pass.h"
 #include "idle_noise_pass.h"
 #include "slow_channels.h"
 
@@ -42,6 +43,7 @@ int AcquireBit(std::atomic<uint32_t>& busy, uint32_t count) {
 CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
     : hooks_(hooks),
       capacity_(std::min(capacity, kMaxCapacity)),
+      grip_shape_(animation::grip_layout::MakeShape(grip_params_)),
       noise_shape_(animation::idle_noise_layout::MakeShape(noise_params_)),
       slot_generation_(HookAllocator<uint32_t>(hooks)),
       slot_dense_(HookAllocator<uint32_t>(hooks)),
@@ -58,8 +60,7 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
       blink_right_(HookAllocator<float>(hooks)),
       breathing_(HookAllocator<animation::BreathingState>(hooks)),
       breathing_out_(HookAllocator<animation::BreathingOutput>(hooks)),
-      grip_(HookAllocator<animation::GripState>(hooks)),
-      grip_out_(HookAllocator<animation::GripOutput>(hooks)),
+      grip_(HookAllocator<GripBlock>(hooks)),
       noise_(HookAllocator<IdleNoiseBlock>(hooks)),
       slow_period_(kSlowPeriod),
       slow_left_(HookAllocator<float>(hooks)),
@@ -96,8 +97,7 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
   blink_right_.reserve(capacity_);
   breathing_.reserve(capacity_);
   breathing_out_.reserve(capacity_);
-  grip_.reserve(capacity_);
-  grip_out_.reserve(capacity_);
+  grip_.reserve((capacity_ + kGripBlock - 1) / kGripBlock);
   noise_.reserve((capacity_ + kNoiseBlock - 1) / kNoiseBlock);
   slow_left_.reserve(capacity_);
   slow_span_.reserve(capacity_);
@@ -165,8 +165,9 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   blink_right_.push_back(0.0f);
   breathing_.push_back(animation::MakeBreathingState(seed, breathing_params_));
   breathing_out_.push_back(animation::BreathingOutput{});
-  grip_.push_back(animation::MakeGripState(seed, grip_params_));
-  grip_out_.push_back(animation::GripOutput{});
+  if (dense % kGripBlock == 0) grip_.push_back(GripBlock{});
+  SetGripLane(animation::MakeGripState(seed, grip_params_), grip_[dense / kGripBlock],
+              static_cast<int>(dense % kGripBlock));
   if (dense % kNoiseBlock == 0) noise_.push_back(IdleNoiseBlock{});
   SetNoiseLane(animation::MakeIdleNoiseState(seed, noise_params_), noise_[dense / kNoiseBlock],
                static_cast<int>(dense % kNoiseBlock));
@@ -209,14 +210,20 @@ void CharacterPool::Destroy(uint32_t dense) {
   SwapRemove(blink_right_, dense);
   SwapRemove(breathing_, dense);
   SwapRemove(breathing_out_, dense);
-  SwapRemove(grip_, dense);
-  SwapRemove(grip_out_, dense);
-  {  // The last character's noise into lane `dense`, then the last block goes if empty.
+  {  // The last character's grip and noise into lane `dense`, then the last blocks go if
+     // they are empty.
+    static_assert(kGripBlock == kNoiseBlock);
     const uint32_t last = static_cast<uint32_t>(dense_slot_.size());  // (already removed)
-    if (dense != last)
-      CopyNoiseLane(noise_[last / kNoiseBlock], static_cast<int>(last % kNoiseBlock),
-                    noise_[dense / kNoiseBlock], static_cast<int>(dense % kNoiseBlock));
-    if (last % kNoiseBlock == 0) noise_.pop_back();
+    const auto from = static_cast<int>(last % kNoiseBlock);
+    const auto to = static_cast<int>(dense % kNoiseBlock);
+    if (dense != last) {
+      CopyGripLane(grip_[last / kGripBlock], from, grip_[dense / kGripBlock], to);
+      CopyNoiseLane(noise_[last / kNoiseBlock], from, noise_[dense / kNoiseBlock], to);
+    }
+    if (from == 0) {
+      grip_.pop_back();
+      noise_.pop_back();
+    }
   }
   SwapRemove(slow_left_, dense);
   SwapRemove(slow_span_, dense);
@@ -363,7 +370,7 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
     }
     grip_due[k] = noise_due[k] ? 1 : 0;
     if (!grip_check_[i]) continue;  // settled on drives that have not changed since
-    if (GripMoving(grip_drives_[i], grip_[i])) {
+    if (GripMoving(grip_drives_[i], grip_[i / kGripBlock], static_cast<int>(i % kGripBlock))) {
       // A drive moved: from this frame on the grip runs every frame. The time since its
       // last run is dropped, not integrated towards the new drive (that would start the
       // clench up to a period early); it only held the old one, within kGripMovingGap.
@@ -373,15 +380,30 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
       grip_check_[i] = 0;
     }
   }
-  ForEachDueRun(
-      first, count, grip_due,
-      [&](uint32_t b, uint32_t e) {
-        animation::GripJob{grip_dt_[b], &grip_params_, Slice(grip_drives_, b, e - b),
-                           Slice(grip_, b, e - b), Slice(grip_out_, b, e - b)}
-            .Run();
-        for (uint32_t i = b; i < e; ++i) grip_dt_[i] = 0.0f;
-      },
-      grip_dt_.data());
+  // The grip in columns of 8 neighbours (grip_pass.h), as the noise below: a block's due
+  // lanes follow their drives one by one, then all 8 are computed at once, and a block the
+  // range cuts runs on a copy of its lanes in the range.
+  for (uint32_t b = first / kGripBlock; b * kGripBlock < first + count; ++b) {
+    const uint32_t base = b * kGripBlock;
+    const uint32_t lo = std::max(first, base);
+    const uint32_t hi = std::min(first + count, base + kGripBlock);
+    uint8_t due[kGripBlock] = {};
+    bool any_due = false;
+    for (uint32_t i = lo; i < hi; ++i) {
+      if (!grip_due[i - first]) continue;
+      const auto l = static_cast<int>(i - base);
+      due[l] = 1;
+      AdvanceGripLane(grip_[b], l, grip_shape_, grip_drives_[i], grip_dt_[i]);
+      grip_dt_[i] = 0.0f;
+      any_due = true;
+    }
+    if (!any_due) continue;
+    if (lo == base && hi == base + kGripBlock)
+      RunGripBlock(grip_[b], grip_shape_, due);
+    else
+      RunGripLanes(grip_[b], static_cast<int>(lo - base), static_cast<int>(hi - base),
+                   grip_shape_, due);
+  }
   // The noise one span ahead of now. A run starts from where the last one was headed (the
   // noise now); in between, each frame moves the noise its share (dt of the seconds that
   // were left) of the way on: a straight line to the run's value, as a blend from the last
@@ -419,8 +441,8 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
     const PoseRefs& pose = refs_[i];
     // The fingers only when the grip moved (or the tier brought them back).
     const bool fingers = lod == Lod::kFull && (grip_due[i - first] || fingers_stale_[i]);
-    ComposeBodyPose(pose.rig->body, breathing_out_[i], grip_out_[i], noise_[i / kNoiseBlock],
-                    static_cast<int>(i % kNoiseBlock), fingers, pose);
+    ComposeBodyPose(pose.rig->body, breathing_out_[i], grip_[i / kGripBlock],
+                    noise_[i / kNoiseBlock], static_cast<int>(i % kNoiseBlock), fingers, pose);
     if (fingers) fingers_stale_[i] = 0;
   }
 }
@@ -599,7 +621,7 @@ namespace {
 // Double because of `time`: as a float it would step by 7.8 ms after a day of play (the
 // float spacing at 86400), and time-relative expressions would move unevenly.
 double ReadChannel(const PoseBuffers& pose, const animation::BreathingOutput& breathing,
-                   const animation::GripOutput& grip, double time, int32_t id) {
+                   const float (&grip_tension)[2], double time, int32_t id) {
   const RigEntry& rig = *pose.rig;
   if (id < kMorphChannelBase) {
     const int32_t role = id / kBoneComponentCount;
@@ -619,8 +641,8 @@ double ReadChannel(const PoseBuffers& pose, const animation::BreathingOutput& br
     case StateChannel::kBreathRate: return breathing.rate_per_min;
     case StateChannel::kBreathPhase: return breathing.phase;
     case StateChannel::kBreathLung: return breathing.lung;
-    case StateChannel::kGripLeft: return grip.effective_tension[0];
-    case StateChannel::kGripRight: return grip.effective_tension[1];
+    case StateChannel::kGripLeft: return grip_tension[0];
+    case StateChannel::kGripRight: return grip_tension[1];
     case StateChannel::kCount: break;
   }
   return 0.0f;
@@ -679,8 +701,9 @@ void CharacterPool::RunExpressions(uint32_t first, uint32_t count, uint32_t upda
     ExpressionSlot& slot = expression_sets_[id - 1];
     animation::ExpressionEvaluator& ev = *slot.evaluators[update_slot];
     PoseBuffers& pose = pose_[i];
+    const float grip[2] = {grip_tension(i, 0), grip_tension(i, 1)};
     for (int32_t ch : slot.set->inputs())
-      ev.input(ch)[0] = ReadChannel(pose, breathing_out_[i], grip_out_[i], time_[i], ch);
+      ev.input(ch)[0] = ReadChannel(pose, breathing_out_[i], grip, time_[i], ch);
     ev.Evaluate(1);
     for (int32_t ch : slot.set->outputs()) WriteChannel(pose, ch, ev.output(ch)[0]);
   }

@@ -73,30 +73,11 @@ void AdvanceNoiseLane(IdleNoiseBlock& b, int lane, const layout::Shape& c,
   b.face_amplitude[lane] = drive.face_amplitude;
   double& s = b.s[lane];
   s += double{step} * c.base_hz * drive.frequency * layout::kCellsPerCycle;
-  // Group g read at x cells: CachedLatticeHashes on the lane's columns (most runs stay in
-  // the cell; moving on by one costs one hash).
-  const uint64_t key = b.key[lane];
+  // Group g read at x cells.
   auto group = [&](int g, uint64_t stream, double x) {
     const animation::NoiseCell at = animation::SplitNoiseCell(x);
     b.t0[g][lane] = at.t;
-    uint64_t& cell = b.cell[g][lane];
-    if (at.cell == cell) return;
-    auto (&h)[3][2][IdleNoiseBlock::W] = b.hash[g];
-    auto set = [&](int k, uint64_t v) {
-      h[k][0][lane] = static_cast<uint32_t>(v);
-      h[k][1][lane] = static_cast<uint32_t>(v >> 32);
-    };
-    if (at.cell == cell + 1) {
-      for (int half = 0; half < 2; ++half) {
-        h[0][half][lane] = h[1][half][lane];
-        h[1][half][lane] = h[2][half][lane];
-      }
-    } else {
-      set(0, animation::NoiseLatticeHash(key, stream, at.cell));
-      set(1, animation::NoiseLatticeHash(key, stream, at.cell + 1));
-    }
-    set(2, animation::NoiseLatticeHash(key, stream, at.cell + 2));
-    cell = at.cell;
+    noise_lanes::MoveCache(b.cell[g][lane], b.hash[g], lane, b.key[lane], stream, at.cell);
   };
   group(layout::kHeadGroup, layout::kHeadStream, s);
   group(layout::kBodyGroup, layout::kBodyStream, s * c.body_ratio);

@@ -18,6 +18,7 @@
 #include "enliven/animation/noise.h"
 #include "enliven/animation/simd_lanes.h"
 #include "enliven/runtime/noise_columns.h"
+#include "noise_lanes.h"
 
 namespace enliven::runtime {
 
@@ -52,52 +53,7 @@ bool RunNoiseBlockOn(int width, IdleNoiseBlock& b, const animation::idle_noise_l
 namespace noise_pass {
 
 using namespace animation::idle_noise_layout;  // NOLINT: the pass is written in its names
-
-/// noise.h's NoiseGradient, on lanes: field k of each lane's hash half.
-template <class L>
-L Gradient(typename L::U half, int k) {
-  using U = typename L::U;
-  return L::FromInt(half & U::Set(animation::kNoiseGradientMask[k])) *
-             L::Set(animation::kNoiseGradientScale[k]) +
-         L::Set(animation::kNoiseGradientOffset[k]);
-}
-
-/// noise.h's NoiseInCell (with NoiseFade), on lanes.
-template <class L>
-L InCell(L g0, L g1, L t) {
-  const L from_0 = g0 * t;
-  const L from_1 = g1 * (t - L::Set(1.0f));
-  const L fade = t * t * t * (t * (t * L::Set(6.0f) - L::Set(15.0f)) + L::Set(10.0f));
-  return from_0 + fade * (from_1 - from_0);
-}
-
-/// AddGradientNoiseHashed<count> of group g on lanes [o, o + width): channel c reads
-/// phase[c] and adds weight times its noise into sum[c].
-template <class L>
-void AddGroup(const IdleNoiseBlock& in, int g, int o, const L* phase, int count, L weight,
-              L* sum) {
-  using U = typename L::U;
-  const L t0 = L::Load(in.t0[g] + o);
-  for (int half = 0; half * 8 < count; ++half) {
-    const U h0 = U::Load(in.hash[g][0][half] + o);
-    const U h1 = U::Load(in.hash[g][1][half] + o);
-    const U h2 = U::Load(in.hash[g][2][half] + o);
-    const U h01 = h0 ^ h1;
-    const U h12 = h1 ^ h2;
-    const int n = count - half * 8 < 8 ? count - half * 8 : 8;
-    for (int k = 0; k < n; ++k) {
-      const int c = half * 8 + k;
-      // Each channel is in cell h0-h1 or h1-h2: the mask picks the second.
-      const L u = t0 + phase[c];
-      const U next = Truncate(u);  // 0 or 1
-      const U mask = Negate(next);
-      const L t = u - L::FromInt(next);
-      const L g0 = Gradient<L>(h0 ^ (h01 & mask), k);
-      const L g1 = Gradient<L>(h1 ^ (h12 & mask), k);
-      sum[c] = sum[c] + weight * InCell(g0, g1, t);
-    }
-  }
-}
+using noise_lanes::AddGroup;
 
 /// Lanes [o, o + L::kWidth) of the block: IdleNoiseJob::Run's loop body after the noise
 /// time and the hashes, into `v` (IdleNoiseOutput's rows).
@@ -110,8 +66,11 @@ void Values(const IdleNoiseBlock& b, const Shape& c, int o, L (&out)[kNoiseRows]
     sum[ch] = k(0.0f);
   }
   // First octave of every channel, then the finer octaves of the detail channels.
-  AddGroup<L>(b, kHeadGroup, o, phase, kHeadSpeedChannels, k(1.0f), sum);
-  AddGroup<L>(b, kBodyGroup, o, phase + kChest, kBodyLanes, k(1.0f), sum + kChest);
+  auto group = [&](int g, const L* p, int count, L weight, L* into) {
+    AddGroup<L>(b.t0[g], b.hash[g], o, p, count, weight, into);
+  };
+  group(kHeadGroup, phase, kHeadSpeedChannels, k(1.0f), sum);
+  group(kBodyGroup, phase + kChest, kBodyLanes, k(1.0f), sum + kChest);
   L detail[kDetailChannels];
   for (int ch = 0; ch < kDetailChannels; ++ch) detail[ch] = phase[kChest + ch];
   for (uint32_t oct = 1; oct < c.octaves; ++oct) {
@@ -121,7 +80,7 @@ void Values(const IdleNoiseBlock& b, const Shape& c, int o, L (&out)[kNoiseRows]
         p = u - L::FromInt(Truncate(u));
       }
     }
-    AddGroup<L>(b, static_cast<int>(1 + oct), o, detail, kDetailChannels, k(c.weights[oct]), sum);
+    group(static_cast<int>(1 + oct), detail, kDetailChannels, k(c.weights[oct]), sum);
   }
   const L amp = L::Load(b.amplitude + o);
   L v[kLanes];

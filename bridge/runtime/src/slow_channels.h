@@ -17,6 +17,7 @@
 #include <cstdint>
 
 #include "enliven/animation/grip.h"
+#include "enliven/runtime/grip_columns.h"
 
 namespace enliven::runtime {
 
@@ -26,16 +27,17 @@ inline constexpr float kSlowPeriod = 1.0f / 15.0f;
 /// period (its response is 0.12 s): it runs every frame until it is this close.
 inline constexpr float kGripMovingGap = 0.02f;
 
-/// The grip's smoothed drives are on their way to the game's (or it never ran).
-inline bool GripMoving(const animation::GripDrives& d, const animation::GripState& s) {
-  if (!s.primed) return true;
+/// The grip's smoothed drives (lane `lane` of `b`) are on their way to the game's (or it
+/// never ran).
+inline bool GripMoving(const animation::GripDrives& d, const GripBlock& b, int lane) {
+  if (!b.primed[lane]) return true;
   auto far = [](float target, float now) {
     // A non-finite drive is read as its default by the job; it does not hold it back here.
     return std::isfinite(target) && std::fabs(std::clamp(target, 0.0f, 1.0f) - now) > kGripMovingGap;
   };
   for (int h = 0; h < animation::kGripHandCount; ++h)
-    if (far(d.tension[h], s.tension[h]) || far(d.hold[h], s.hold[h]) ||
-        far(d.hold_tension[h], s.hold_tension[h]))
+    if (far(d.tension[h], b.tension[h][lane]) || far(d.hold[h], b.hold[h][lane]) ||
+        far(d.hold_tension[h], b.hold_tension[h][lane]))
       return true;
   return false;
 }

@@ -17,6 +17,7 @@
 #include "enliven/animation/grip.h"
 #include "enliven/animation/idle_noise.h"
 #include "enliven/animation/rig.h"
+#include "enliven/runtime/grip_columns.h"
 #include "enliven/runtime/noise_columns.h"
 #include "enliven/runtime/pose_buffers.h"
 
@@ -29,7 +30,7 @@ struct BodyBinding {
   /// One curled finger joint: which offset it is, which curl it takes, about which axis.
   struct FingerJoint {
     int16_t slot;
-    uint8_t curl;    ///< Index into GripOutput::curl_rad, flattened ([hand][finger][joint]).
+    uint8_t curl;    ///< GripOutput::curl_rad's index, flattened ([hand][finger][joint]).
     glm::vec3 axis;  ///< Flexion axis in the bone's local rest frame (unit).
   };
   std::vector<FingerJoint> fingers;
@@ -62,11 +63,11 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
 /// Writes the offsets of the bones the body controllers own into `pose` (whose bones are
 /// the driven bones plus the scratch slot that unbound roles write to): the breastbone's
 /// scale, the shoulders' translation, rotations. Without `fingers` the finger joints are
-/// left as they are (ENL_LOD_NO_FINGERS). The idle noise is this frame's of lane
-/// `noise_lane` of `noise`.
+/// left as they are (ENL_LOD_NO_FINGERS). The grip (its last run) and the idle noise
+/// (this frame's) are the character's lane `lane` of their blocks.
 void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& breathing,
-                     const animation::GripOutput& grip, const IdleNoiseBlock& noise,
-                     int noise_lane, bool fingers, const PoseRefs& pose);
+                     const GripBlock& grip, const IdleNoiseBlock& noise, int lane, bool fingers,
+                     const PoseRefs& pose);
 
 /// Puts the bones ComposeBodyPose writes back to rest: only the fingers, or all of them
 /// (breastbone, chest, shoulders, fingers). For the levels of detail that stop writing them.

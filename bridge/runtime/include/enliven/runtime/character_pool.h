@@ -25,6 +25,7 @@
 #include "enliven/mood/ai_state.h"
 #include "enliven/runtime/allocator.h"
 #include "enliven/runtime/gaze_stage.h"
+#include "enliven/runtime/grip_columns.h"
 #include "enliven/runtime/mood_stage.h"
 #include "enliven/runtime/noise_columns.h"
 #include "enliven/runtime/pose_buffers.h"
@@ -104,7 +105,10 @@ class CharacterPool {
   }
   const animation::BreathingOutput& breathing(uint32_t i) const { return breathing_out_[i]; }
   const animation::BreathingState& breathing_state(uint32_t i) const { return breathing_[i]; }
-  const animation::GripOutput& grip(uint32_t i) const { return grip_out_[i]; }
+  /// Each hand's tension after fidget and hold (GripOutput::effective_tension), 0 left.
+  float grip_tension(uint32_t i, int hand) const {
+    return grip_[i / kGripBlock].effective_tension[hand][i % kGripBlock];
+  }
   MoodStage& mood() { return mood_; }
   const MoodStage& mood() const { return mood_; }
   GazeStage& gaze() { return gaze_; }
@@ -191,6 +195,7 @@ class CharacterPool {
   animation::BlinkParams blink_params_;
   animation::BreathingParams breathing_params_;
   animation::GripParams grip_params_;
+  animation::grip_layout::Shape grip_shape_;  ///< What the grip pass reads of its params.
   animation::IdleNoiseParams noise_params_;
   animation::idle_noise_layout::Shape noise_shape_;  ///< What the noise pass reads of its params.
   std::atomic<uint32_t> busy_updates_{0};  // one bit per running Update
@@ -214,8 +219,7 @@ class CharacterPool {
   Vec<float> blink_right_;
   Vec<animation::BreathingState> breathing_;
   Vec<animation::BreathingOutput> breathing_out_;
-  Vec<animation::GripState> grip_;
-  Vec<animation::GripOutput> grip_out_;
+  Vec<GripBlock> grip_;  ///< Character i in lane i % 8 of block i / 8.
   Vec<IdleNoiseBlock> noise_;  ///< Character i in lane i % 8 of block i / 8.
   // The slow channels' schedule (slow_channels.h).
   float slow_period_;
