@@ -172,7 +172,7 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   SetNoiseLane(animation::MakeIdleNoiseState(seed, noise_params_), noise_[dense / kNoiseBlock],
                static_cast<int>(dense % kNoiseBlock));
   // Staggered: characters made together run their slow channels in four turns, in runs
-  // of 16 neighbours (a job call serves a run).
+  // of 16 neighbours (two whole blocks of the grip's and the noise's columns).
   slow_left_.push_back(slow_period_ * static_cast<float>(1 + ((dense >> 4) & 3)) / 4.0f);
   slow_span_.push_back(slow_left_.back());
   grip_dt_.push_back(0.0f);
@@ -280,7 +280,7 @@ void CharacterPool::UpdateInSlot(uint32_t first, uint32_t count, float dt, int u
   // what one stage writes is still in cache when the next reads it (a stage sweeping all
   // 10 000 characters first left ~3 KB each to fetch again). Groups end on multiples of
   // kUpdateGroup, so that a range starting mid-block cuts the column blocks of 8 (gaze
-  // eyes, idle noise) at its ends only.
+  // eyes, grip, idle noise) at its ends only.
   for (uint32_t g = first, n = 0; g < first + count; g += n) {
     n = GroupAt(g, first + count);
     RunMoodStage(g, n, dt);

@@ -43,11 +43,9 @@ inline bool GripMoving(const animation::GripDrives& d, const GripBlock& b, int l
 }
 
 /// Calls fn(begin, end) for each run of neighbours in [first, first + count) that are
-/// `due` (indexed from first) and, with a `key`, share the run's first key (a job takes
-/// one dt).
-template <typename Fn, typename Key = float>
-void ForEachDueRun(uint32_t first, uint32_t count, const uint8_t* due, Fn fn,
-                   const Key* key = nullptr) {
+/// `due` (indexed from first).
+template <typename Fn>
+void ForEachDueRun(uint32_t first, uint32_t count, const uint8_t* due, Fn fn) {
   uint32_t i = first;
   const uint32_t end = first + count;
   while (i < end) {
@@ -56,7 +54,7 @@ void ForEachDueRun(uint32_t first, uint32_t count, const uint8_t* due, Fn fn,
       continue;
     }
     uint32_t j = i + 1;
-    while (j < end && due[j - first] && (!key || key[j] == key[i])) ++j;
+    while (j < end && due[j - first]) ++j;
     fn(i, j);
     i = j;
   }
