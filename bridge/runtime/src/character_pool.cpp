@@ -382,7 +382,12 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
   }
   // The grip in columns of 8 neighbours (grip_pass.h), as the noise below: a block's due
   // lanes follow their drives one by one, then all 8 are computed at once, and a block the
-  // range cuts runs on a copy of its lanes in the range.
+  // range cuts runs on a copy of its lanes in the range. (The last block's lanes past the
+  // last character are nobody's: it runs in place.)
+  auto owns_block = [this](uint32_t lo, uint32_t hi, uint32_t base) {
+    static_assert(kGripBlock == kNoiseBlock);
+    return lo == base && (hi == base + kGripBlock || hi == size());
+  };
   for (uint32_t b = first / kGripBlock; b * kGripBlock < first + count; ++b) {
     const uint32_t base = b * kGripBlock;
     const uint32_t lo = std::max(first, base);
@@ -398,7 +403,7 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
       any_due = true;
     }
     if (!any_due) continue;
-    if (lo == base && hi == base + kGripBlock)
+    if (owns_block(lo, hi, base))
       RunGripBlock(grip_[b], grip_shape_, due);
     else
       RunGripLanes(grip_[b], static_cast<int>(lo - base), static_cast<int>(hi - base),
@@ -429,7 +434,7 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
         frame.share[l] = dt / (slow_left_[i] + dt);
       }
     }
-    if (lo == base && hi == base + kNoiseBlock)
+    if (owns_block(lo, hi, base))
       RunNoiseBlock(noise_[b], noise_shape_, frame, any_due);
     else
       RunNoiseLanes(noise_[b], static_cast<int>(lo - base), static_cast<int>(hi - base),
