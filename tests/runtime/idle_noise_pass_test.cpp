@@ -70,11 +70,12 @@ void CompareWithJob(int width, const IdleNoiseParams& params, uint32_t seed, int
   std::mt19937 rng(seed);
   const auto shape = animation::idle_noise_layout::MakeShape(params);
   IdleNoiseBlock block;
+  runtime::IdleNoiseRows rows;
   std::vector<Reference> ref(W);
   std::vector<IdleNoiseDrives> drives(W);
   for (int l = 0; l < W; ++l) {
     ref[l].state = animation::MakeIdleNoiseState(seed * 16 + static_cast<uint32_t>(l), params);
-    runtime::SetNoiseLane(ref[l].state, block, l);
+    runtime::SetNoiseLane(ref[l].state, block, rows, l);
   }
   std::uniform_real_distribution<float> dt_of(0.0f, 0.15f), share_of(0.0f, 1.0f);
   std::bernoulli_distribution due_of(0.4), new_drives(0.02);
@@ -103,13 +104,13 @@ void CompareWithJob(int width, const IdleNoiseParams& params, uint32_t seed, int
         std::memcpy(&r.now, a, sizeof(a));
       }
     }
-    ASSERT_TRUE(runtime::RunNoiseBlockOn(width, block, shape, frame, any_due));
+    ASSERT_TRUE(runtime::RunNoiseBlockOn(width, block, rows, shape, frame, any_due));
     for (int l = 0; l < W; ++l) {
       for (int k = 0; k < kNoiseRows; ++k) {
-        ASSERT_TRUE(SameBits(block.to[k][l], Row(ref[l].to, k)))
+        ASSERT_TRUE(SameBits(rows.to[k][l], Row(ref[l].to, k)))
             << "width " << width << " frame " << f << " lane " << l << " row " << k << ": "
-            << block.to[k][l] << " vs " << Row(ref[l].to, k);
-        ASSERT_TRUE(SameBits(block.now[k][l], Row(ref[l].now, k)))
+            << rows.to[k][l] << " vs " << Row(ref[l].to, k);
+        ASSERT_TRUE(SameBits(rows.now[k][l], Row(ref[l].now, k)))
             << "width " << width << " frame " << f << " lane " << l << " row " << k;
       }
       const IdleNoiseState s = runtime::NoiseLane(block, l);
@@ -126,8 +127,10 @@ TEST(IdleNoisePass, EveryWidthGivesTheJobsBits) {
   int widths = 0;
   for (int width : {1, 4, 8}) {
     IdleNoiseBlock probe;
-    if (!runtime::RunNoiseBlockOn(width, probe, animation::idle_noise_layout::MakeShape({}),
-                                  NoiseFrame{}, false)) {
+    runtime::IdleNoiseRows probe_rows;
+    if (!runtime::RunNoiseBlockOn(width, probe, probe_rows,
+                                  animation::idle_noise_layout::MakeShape({}), NoiseFrame{},
+                                  false)) {
       continue;  // not in this build or on this CPU
     }
     ++widths;
@@ -150,10 +153,11 @@ TEST(IdleNoisePass, ACutBlockRunsItsOwnLanesAndLeavesTheOthers) {
   const IdleNoiseParams params;
   const auto shape = animation::idle_noise_layout::MakeShape(params);
   IdleNoiseBlock whole, cut;
+  runtime::IdleNoiseRows whole_rows, cut_rows;
   for (int l = 0; l < W; ++l) {
     const IdleNoiseState s = animation::MakeIdleNoiseState(7 + static_cast<uint32_t>(l), params);
-    runtime::SetNoiseLane(s, whole, l);
-    runtime::SetNoiseLane(s, cut, l);
+    runtime::SetNoiseLane(s, whole, whole_rows, l);
+    runtime::SetNoiseLane(s, cut, cut_rows, l);
   }
   const IdleNoiseDrives drives;
   NoiseFrame frame;
@@ -171,24 +175,29 @@ TEST(IdleNoisePass, ACutBlockRunsItsOwnLanesAndLeavesTheOthers) {
       if (whole_frame || (l >= 2 && l < 6))
         runtime::AdvanceNoiseLane(cut, l, shape, drives, 1.0f / 15.0f);
     }
-    runtime::RunNoiseBlock(whole, shape, frame, true);
+    runtime::RunNoiseBlock(whole, whole_rows, shape, frame, true);
     const IdleNoiseBlock before = cut;
+    const runtime::IdleNoiseRows before_rows = cut_rows;
     if (whole_frame)
-      runtime::RunNoiseBlock(cut, shape, frame, true);
+      runtime::RunNoiseBlock(cut, cut_rows, shape, frame, true);
     else
-      runtime::RunNoiseLanes(cut, 2, 6, shape, frame);
+      runtime::RunNoiseLanes(cut, cut_rows, 2, 6, shape, frame);
     for (int l = 0; l < W; ++l) {
-      const IdleNoiseBlock& expect = whole_frame || (l >= 2 && l < 6) ? whole : before;
+      const bool moved = whole_frame || (l >= 2 && l < 6);
+      const IdleNoiseBlock& expect = moved ? whole : before;
+      const runtime::IdleNoiseRows& expect_rows = moved ? whole_rows : before_rows;
       for (int k = 0; k < kNoiseRows; ++k) {
-        ASSERT_TRUE(SameBits(cut.to[k][l], expect.to[k][l])) << "frame " << f << " lane " << l;
-        ASSERT_TRUE(SameBits(cut.now[k][l], expect.now[k][l])) << "frame " << f << " lane " << l;
+        ASSERT_TRUE(SameBits(cut_rows.to[k][l], expect_rows.to[k][l]))
+            << "frame " << f << " lane " << l;
+        ASSERT_TRUE(SameBits(cut_rows.now[k][l], expect_rows.now[k][l]))
+            << "frame " << f << " lane " << l;
       }
       ASSERT_EQ(cut.s[l], expect.s[l]);
     }
   }
   // The lanes outside the cut stood still while the others moved on.
-  EXPECT_NE(cut.now[runtime::kNoiseHead][0], whole.now[runtime::kNoiseHead][0]);
-  EXPECT_NE(cut.now[runtime::kNoiseHead][0], 0.0f);
+  EXPECT_NE(cut_rows.now[runtime::kNoiseHead][0], whole_rows.now[runtime::kNoiseHead][0]);
+  EXPECT_NE(cut_rows.now[runtime::kNoiseHead][0], 0.0f);
 }
 
 }  // namespace

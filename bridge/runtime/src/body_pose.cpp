@@ -158,7 +158,7 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
 }
 
 void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& breathing,
-                     const GripBlock& grip, const IdleNoiseBlock& noise, int lane, bool fingers,
+                     const GripBlock& grip, const IdleNoiseRows& noise, int lane, bool fingers,
                      const PoseRefs& pose) {
   auto slot = [&](BoneRole r) { return body.slot[static_cast<int>(r)]; };
   auto n = [&](int row) { return noise.now[row][lane]; };

@@ -62,6 +62,7 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
       breathing_out_(HookAllocator<animation::BreathingOutput>(hooks)),
       grip_(HookAllocator<GripBlock>(hooks)),
       noise_(HookAllocator<IdleNoiseBlock>(hooks)),
+      noise_rows_(HookAllocator<IdleNoiseRows>(hooks)),
       slow_period_(kSlowPeriod),
       slow_left_(HookAllocator<float>(hooks)),
       slow_span_(HookAllocator<float>(hooks)),
@@ -99,6 +100,7 @@ CharacterPool::CharacterPool(const Hooks* hooks, uint32_t capacity)
   breathing_out_.reserve(capacity_);
   grip_.reserve((capacity_ + kGripBlock - 1) / kGripBlock);
   noise_.reserve((capacity_ + kNoiseBlock - 1) / kNoiseBlock);
+  noise_rows_.reserve((capacity_ + kNoiseBlock - 1) / kNoiseBlock);
   slow_left_.reserve(capacity_);
   slow_span_.reserve(capacity_);
   grip_dt_.reserve(capacity_);
@@ -168,9 +170,12 @@ uint32_t CharacterPool::Create(const CharacterSetup& setup) {
   if (dense % kGripBlock == 0) grip_.push_back(GripBlock{});
   SetGripLane(animation::MakeGripState(seed, grip_params_), grip_[dense / kGripBlock],
               static_cast<int>(dense % kGripBlock));
-  if (dense % kNoiseBlock == 0) noise_.push_back(IdleNoiseBlock{});
+  if (dense % kNoiseBlock == 0) {
+    noise_.push_back(IdleNoiseBlock{});
+    noise_rows_.push_back(IdleNoiseRows{});
+  }
   SetNoiseLane(animation::MakeIdleNoiseState(seed, noise_params_), noise_[dense / kNoiseBlock],
-               static_cast<int>(dense % kNoiseBlock));
+               noise_rows_[dense / kNoiseBlock], static_cast<int>(dense % kNoiseBlock));
   // Staggered: characters made together run their slow channels in four turns, in runs
   // of 16 neighbours (two whole blocks of the grip's and the noise's columns).
   slow_left_.push_back(slow_period_ * static_cast<float>(1 + ((dense >> 4) & 3)) / 4.0f);
@@ -218,11 +223,13 @@ void CharacterPool::Destroy(uint32_t dense) {
     const auto to = static_cast<int>(dense % kNoiseBlock);
     if (dense != last) {
       CopyGripLane(grip_[last / kGripBlock], from, grip_[dense / kGripBlock], to);
-      CopyNoiseLane(noise_[last / kNoiseBlock], from, noise_[dense / kNoiseBlock], to);
+      CopyNoiseLane(noise_[last / kNoiseBlock], noise_rows_[last / kNoiseBlock], from,
+                    noise_[dense / kNoiseBlock], noise_rows_[dense / kNoiseBlock], to);
     }
     if (from == 0) {
       grip_.pop_back();
       noise_.pop_back();
+      noise_rows_.pop_back();
     }
   }
   SwapRemove(slow_left_, dense);
@@ -435,10 +442,10 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
       }
     }
     if (owns_block(lo, hi, base))
-      RunNoiseBlock(noise_[b], noise_shape_, frame, any_due);
+      RunNoiseBlock(noise_[b], noise_rows_[b], noise_shape_, frame, any_due);
     else
-      RunNoiseLanes(noise_[b], static_cast<int>(lo - base), static_cast<int>(hi - base),
-                    noise_shape_, frame);
+      RunNoiseLanes(noise_[b], noise_rows_[b], static_cast<int>(lo - base),
+                    static_cast<int>(hi - base), noise_shape_, frame);
   }
   for (uint32_t i = first; i < first + count; ++i) {
     const auto lod = static_cast<Lod>(lod_[i]);
@@ -447,7 +454,8 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
     // The fingers only when the grip moved (or the tier brought them back).
     const bool fingers = lod == Lod::kFull && (grip_due[i - first] || fingers_stale_[i]);
     ComposeBodyPose(pose.rig->body, breathing_out_[i], grip_[i / kGripBlock],
-                    noise_[i / kNoiseBlock], static_cast<int>(i % kNoiseBlock), fingers, pose);
+                    noise_rows_[i / kNoiseBlock], static_cast<int>(i % kNoiseBlock), fingers,
+                    pose);
     if (fingers) fingers_stale_[i] = 0;
   }
 }
@@ -456,7 +464,7 @@ void CharacterPool::RunBodyStage(uint32_t first, uint32_t count, float dt) {
 //    which the blink stage starts in this same frame.
 void CharacterPool::RunGazeStage(uint32_t first, uint32_t count, float dt) {
   gaze_.Run(first, count, dt, std::span<const PoseRefs>(refs_.data(), refs_.size()),
-            std::span<const IdleNoiseBlock>(noise_.data(), noise_.size()),
+            std::span<const IdleNoiseRows>(noise_rows_.data(), noise_rows_.size()),
             std::span<uint8_t>(shift_blink_.data(), shift_blink_.size()),
             std::span<const uint8_t>(lod_.data(), lod_.size()));
 }
@@ -573,7 +581,7 @@ void CharacterPool::WriteFace(uint32_t i, bool base) {
   }
   auto index = [&](MorphChannel c) { return at[static_cast<int>(c)]; };
   auto add = [&](MorphChannel c, float mood, float v) { w[index(c)] = std::min(mood + v, 1.0f); };
-  const IdleNoiseBlock& noise = noise_[i / kNoiseBlock];
+  const IdleNoiseRows& noise = noise_rows_[i / kNoiseBlock];
   const auto n = [&, lane = i % kNoiseBlock](int row) { return noise.now[row][lane]; };
   add(MorphChannel::kBrowInnerUp, r.brow_inner_up, n(kNoiseBrowInnerUp));
   add(MorphChannel::kBrowDownLeft, r.brow_down[0], n(kNoiseBrowDownLeft));

@@ -209,14 +209,14 @@ void GazeStage::SwapRemove(uint32_t i) {
 }
 
 void GazeStage::Run(uint32_t first, uint32_t count, float dt, std::span<const PoseRefs> poses,
-                    std::span<const IdleNoiseBlock> noise,
+                    std::span<const IdleNoiseRows> noise,
                     std::span<uint8_t> blink_requests, std::span<const uint8_t> lods) {
   for (uint32_t c = first; c < first + count; c += kChunk)
     RunChunk(c, std::min(kChunk, first + count - c), dt, poses, noise, blink_requests, lods);
 }
 
 void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<const PoseRefs> poses,
-                         std::span<const IdleNoiseBlock> noise,
+                         std::span<const IdleNoiseRows> noise,
                          std::span<uint8_t> blink_requests, std::span<const uint8_t> lods) {
   const GazeSettings& s = settings_;
   // P's world transform of each tracking character, from step 2 to step 4.
@@ -331,7 +331,7 @@ void GazeStage::RunChunk(uint32_t first, uint32_t count, float dt, std::span<con
     const PoseRefs& pose = poses[i];
     const GazeBinding& g = pose.rig->gaze;
     const animation::GazeOutput& o = gaze_out_[i];
-    const IdleNoiseBlock& n = noise[i / kNoiseBlock];
+    const IdleNoiseRows& n = noise[i / kNoiseBlock];
     const auto nl = static_cast<int>(i % kNoiseBlock);
     Flags& f = frame_[i];
     GazePoseBlock& b = block;

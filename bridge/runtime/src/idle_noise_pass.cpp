@@ -12,13 +12,15 @@ namespace layout = animation::idle_noise_layout;
 
 #if defined(ENLIVEN_GAZE_AVX2)
 // idle_noise_pass_avx2.cpp
-void RunNoiseBlockAvx2(IdleNoiseBlock& b, const layout::Shape& c, const NoiseFrame& f,
-                       bool any_due);
+void RunNoiseBlockAvx2(const IdleNoiseBlock& b, IdleNoiseRows& rows, const layout::Shape& c,
+                       const NoiseFrame& f, bool any_due);
 #endif
 
-void SetNoiseLane(const animation::IdleNoiseState& state, IdleNoiseBlock& b, int lane) {
+void SetNoiseLane(const animation::IdleNoiseState& state, IdleNoiseBlock& b,
+                  IdleNoiseRows& rows, int lane) {
   static const IdleNoiseBlock kRest;
-  CopyNoiseLane(kRest, 0, b, lane);
+  static const IdleNoiseRows kRestRows;
+  CopyNoiseLane(kRest, kRestRows, 0, b, rows, lane);
   b.s[lane] = state.s;
   b.key[lane] = state.key;
   for (int ch = 0; ch < layout::kLanes; ++ch) b.phase[ch][lane] = state.phase[ch];
@@ -46,7 +48,8 @@ animation::IdleNoiseState NoiseLane(const IdleNoiseBlock& b, int lane) {
   return state;
 }
 
-void CopyNoiseLane(const IdleNoiseBlock& a, int from, IdleNoiseBlock& b, int to) {
+void CopyNoiseLane(const IdleNoiseBlock& a, const IdleNoiseRows& ra, int from,
+                   IdleNoiseBlock& b, IdleNoiseRows& rb, int to) {
   b.s[to] = a.s[from];
   b.key[to] = a.key[from];
   for (int ch = 0; ch < layout::kLanes; ++ch) b.phase[ch][to] = a.phase[ch][from];
@@ -59,8 +62,8 @@ void CopyNoiseLane(const IdleNoiseBlock& a, int from, IdleNoiseBlock& b, int to)
   b.amplitude[to] = a.amplitude[from];
   b.face_amplitude[to] = a.face_amplitude[from];
   for (int r = 0; r < kNoiseRows; ++r) {
-    b.to[r][to] = a.to[r][from];
-    b.now[r][to] = a.now[r][from];
+    rb.to[r][to] = ra.to[r][from];
+    rb.now[r][to] = ra.now[r][from];
   }
 }
 
@@ -85,51 +88,53 @@ void AdvanceNoiseLane(IdleNoiseBlock& b, int lane, const layout::Shape& c,
     group(static_cast<int>(1 + o), layout::kHeadStream + o, s * static_cast<double>(1u << o));
 }
 
-void RunNoiseBlock(IdleNoiseBlock& b, const layout::Shape& c, const NoiseFrame& f, bool any_due) {
+void RunNoiseBlock(const IdleNoiseBlock& b, IdleNoiseRows& rows, const layout::Shape& c,
+                   const NoiseFrame& f, bool any_due) {
 #if defined(ENLIVEN_GAZE_AVX2)
   if (UseAvx2Lanes()) {
-    RunNoiseBlockAvx2(b, c, f, any_due);
+    RunNoiseBlockAvx2(b, rows, c, f, any_due);
     return;
   }
 #endif
 #if defined(__SSE2__)
-  noise_pass::FrameBlock<simd::F4>(b, c, f, any_due);
+  noise_pass::FrameBlock<simd::F4>(b, rows, c, f, any_due);
 #else
-  noise_pass::FrameBlock<simd::F1>(b, c, f, any_due);
+  noise_pass::FrameBlock<simd::F1>(b, rows, c, f, any_due);
 #endif
 }
 
-void RunNoiseLanes(IdleNoiseBlock& b, int lo, int hi, const layout::Shape& c,
-                   const NoiseFrame& f) {
+void RunNoiseLanes(IdleNoiseBlock& b, IdleNoiseRows& rows, int lo, int hi,
+                   const layout::Shape& c, const NoiseFrame& f) {
   // On a copy of these lanes alone; the others run at rest there, and are dropped.
   IdleNoiseBlock loose;
+  IdleNoiseRows loose_rows;
   NoiseFrame mine;
   bool any_due = false;
   for (int l = lo; l < hi; ++l) {
-    CopyNoiseLane(b, l, loose, l);
+    CopyNoiseLane(b, rows, l, loose, loose_rows, l);
     mine.due[l] = f.due[l];
     mine.share[l] = f.share[l];
     any_due = any_due || f.due[l] != 0;
   }
-  RunNoiseBlock(loose, c, mine, any_due);
-  for (int l = lo; l < hi; ++l) CopyNoiseLane(loose, l, b, l);
+  RunNoiseBlock(loose, loose_rows, c, mine, any_due);
+  for (int l = lo; l < hi; ++l) CopyNoiseLane(loose, loose_rows, l, b, rows, l);
 }
 
-bool RunNoiseBlockOn(int width, IdleNoiseBlock& b, const layout::Shape& c, const NoiseFrame& f,
-                     bool any_due) {
+bool RunNoiseBlockOn(int width, const IdleNoiseBlock& b, IdleNoiseRows& rows,
+                     const layout::Shape& c, const NoiseFrame& f, bool any_due) {
   switch (width) {
     case 1:
-      noise_pass::FrameBlock<simd::F1>(b, c, f, any_due);
+      noise_pass::FrameBlock<simd::F1>(b, rows, c, f, any_due);
       return true;
 #if defined(__SSE2__)
     case 4:
-      noise_pass::FrameBlock<simd::F4>(b, c, f, any_due);
+      noise_pass::FrameBlock<simd::F4>(b, rows, c, f, any_due);
       return true;
 #endif
 #if defined(ENLIVEN_GAZE_AVX2)
     case 8:
       if (!UseAvx2Lanes()) return false;
-      RunNoiseBlockAvx2(b, c, f, any_due);
+      RunNoiseBlockAvx2(b, rows, c, f, any_due);
       return true;
 #endif
     default:

@@ -34,21 +34,23 @@ struct NoiseFrame {
 void AdvanceNoiseLane(IdleNoiseBlock& b, int lane, const animation::idle_noise_layout::Shape& c,
                       const animation::IdleNoiseDrives& d, float dt);
 
-/// One frame of all 8 lanes of `b`, with the widest lanes this CPU has (as RunGazePosePass
-/// chooses them): each due lane (advanced first) starts from where its last run headed and
-/// runs the noise one span ahead; each other lane moves its share of the way there. Only for
-/// a block whose lanes are all the caller's (it stores whole columns); the others go
-/// through RunNoiseLanes. `any_due`: some lane is due (else only the blend runs).
-void RunNoiseBlock(IdleNoiseBlock& b, const animation::idle_noise_layout::Shape& c,
-                   const NoiseFrame& f, bool any_due);
-/// The same for lanes [lo, hi) of `b` alone, reading and writing nothing of the others
-/// (another thread may be updating them).
-void RunNoiseLanes(IdleNoiseBlock& b, int lo, int hi,
+/// One frame of all 8 lanes of `b` and its `rows`, with the widest lanes this CPU has (as
+/// RunGazePosePass chooses them): each due lane (advanced first) starts from where its last
+/// run headed and runs the noise one span ahead; each other lane moves its share of the
+/// way there. Only for a block whose lanes are all the caller's (it stores whole columns);
+/// the others go through RunNoiseLanes. `any_due`: some lane is due (else only the blend).
+void RunNoiseBlock(const IdleNoiseBlock& b, IdleNoiseRows& rows,
+                   const animation::idle_noise_layout::Shape& c, const NoiseFrame& f,
+                   bool any_due);
+/// The same for lanes [lo, hi) alone, reading and writing nothing of the others (another
+/// thread may be updating them).
+void RunNoiseLanes(IdleNoiseBlock& b, IdleNoiseRows& rows, int lo, int hi,
                    const animation::idle_noise_layout::Shape& c, const NoiseFrame& f);
 /// RunNoiseBlock on lanes of one width (1, 4 or 8), for the tests that compare them.
 /// False, and nothing done, when this build or CPU lacks that width.
-bool RunNoiseBlockOn(int width, IdleNoiseBlock& b, const animation::idle_noise_layout::Shape& c,
-                     const NoiseFrame& f, bool any_due);
+bool RunNoiseBlockOn(int width, const IdleNoiseBlock& b, IdleNoiseRows& rows,
+                     const animation::idle_noise_layout::Shape& c, const NoiseFrame& f,
+                     bool any_due);
 
 namespace noise_pass {
 
@@ -122,27 +124,29 @@ void Values(const IdleNoiseBlock& b, const Shape& c, int o, L (&out)[kNoiseRows]
 /// due lane's `now` becomes its `to` (where the last run headed) and its `to` the new run;
 /// another lane's `now` moves on by its share, now + (to - now) * share.
 template <class L>
-void FrameLanes(IdleNoiseBlock& b, const Shape& c, const NoiseFrame& f, bool any_due, int o) {
+void FrameLanes(const IdleNoiseBlock& b, IdleNoiseRows& rows, const Shape& c, const NoiseFrame& f,
+                bool any_due, int o) {
   using M = typename L::Mask;
   const M due = L::MaskFrom(f.due + o);
   const L share = L::Load(f.share + o);
   L v[kNoiseRows];
   if (any_due) Values<L>(b, c, o, v);
   for (int r = 0; r < kNoiseRows; ++r) {
-    const L to = L::Load(b.to[r] + o);
-    const L now = L::Load(b.now[r] + o);
+    const L to = L::Load(rows.to[r] + o);
+    const L now = L::Load(rows.now[r] + o);
     if (any_due) {
-      Select(due, v[r], to).Store(b.to[r] + o);
-      Select(due, to, now + (to - now) * share).Store(b.now[r] + o);
+      Select(due, v[r], to).Store(rows.to[r] + o);
+      Select(due, to, now + (to - now) * share).Store(rows.now[r] + o);
     } else {
-      (now + (to - now) * share).Store(b.now[r] + o);
+      (now + (to - now) * share).Store(rows.now[r] + o);
     }
   }
 }
 
 template <class L>
-void FrameBlock(IdleNoiseBlock& b, const Shape& c, const NoiseFrame& f, bool any_due) {
-  for (int o = 0; o < kNoiseBlock; o += L::kWidth) FrameLanes<L>(b, c, f, any_due, o);
+void FrameBlock(const IdleNoiseBlock& b, IdleNoiseRows& rows, const Shape& c, const NoiseFrame& f,
+                bool any_due) {
+  for (int o = 0; o < kNoiseBlock; o += L::kWidth) FrameLanes<L>(b, rows, c, f, any_due, o);
 }
 
 }  // namespace noise_pass

@@ -6,9 +6,10 @@
 
 namespace enliven::runtime {
 
-void RunNoiseBlockAvx2(IdleNoiseBlock& b, const animation::idle_noise_layout::Shape& c,
-                       const NoiseFrame& f, bool any_due) {
-  noise_pass::FrameBlock<simd::F8>(b, c, f, any_due);
+void RunNoiseBlockAvx2(const IdleNoiseBlock& b, IdleNoiseRows& rows,
+                       const animation::idle_noise_layout::Shape& c, const NoiseFrame& f,
+                       bool any_due) {
+  noise_pass::FrameBlock<simd::F8>(b, rows, c, f, any_due);
 }
 
 }  // namespace enliven::runtime

@@ -66,7 +66,7 @@ BodyBinding MakeBodyBinding(const animation::Rig& rig, const animation::RigBindi
 /// left as they are (ENL_LOD_NO_FINGERS). The grip (its last run) and the idle noise
 /// (this frame's) are the character's lane `lane` of their blocks.
 void ComposeBodyPose(const BodyBinding& body, const animation::BreathingOutput& breathing,
-                     const GripBlock& grip, const IdleNoiseBlock& noise, int lane, bool fingers,
+                     const GripBlock& grip, const IdleNoiseRows& noise, int lane, bool fingers,
                      const PoseRefs& pose);
 
 /// Puts the bones ComposeBodyPose writes back to rest: only the fingers, or all of them

@@ -221,6 +221,7 @@ class CharacterPool {
   Vec<animation::BreathingOutput> breathing_out_;
   Vec<GripBlock> grip_;  ///< Character i in lane i % 8 of block i / 8.
   Vec<IdleNoiseBlock> noise_;  ///< Character i in lane i % 8 of block i / 8.
+  Vec<IdleNoiseRows> noise_rows_;  ///< Its outputs, block by block.
   // The slow channels' schedule (slow_channels.h).
   float slow_period_;
   Vec<float> slow_left_;   ///< Seconds until the next run of the slow channels.

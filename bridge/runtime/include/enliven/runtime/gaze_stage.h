@@ -170,9 +170,9 @@ class GazeStage {
   /// blink: the blink stage takes them up, so the gaze never touches its state. `lods`
   /// (character_pool.h's Lod per character): no vergence from kNoFingers on, no pose
   /// (nor the eye aim that only feeds it) for kOffScreen; the state advances at every tier.
-  /// `noise`: the idle noise's blocks (character i in lane i % 8 of block i / 8).
+  /// `noise`: the idle noise's rows (character i in lane i % 8 of block i / 8).
   void Run(uint32_t first, uint32_t count, float dt, std::span<const PoseRefs> poses,
-           std::span<const IdleNoiseBlock> noise,
+           std::span<const IdleNoiseRows> noise,
            std::span<uint8_t> blink_requests, std::span<const uint8_t> lods);
 
   /// Writes character i's eyeLook weights and adds its lids' rise to the profile's eyeWide
@@ -188,7 +188,7 @@ class GazeStage {
   /// Run over at most kChunk characters (its scratch lives on the stack).
   static constexpr uint32_t kChunk = 64;
   void RunChunk(uint32_t first, uint32_t count, float dt, std::span<const PoseRefs> poses,
-                std::span<const IdleNoiseBlock> noise,
+                std::span<const IdleNoiseRows> noise,
                 std::span<uint8_t> blink_requests, std::span<const uint8_t> lods);
   void TriggerShiftBlink(uint32_t i, uint8_t& blink_request);
   /// Character i's lane of the eye columns.

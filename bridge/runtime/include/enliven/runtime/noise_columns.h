@@ -3,11 +3,13 @@
 #pragma once
 
 // The idle noise in columns, 8 characters to a block (character i in lane i % 8 of block
-// i / 8): what animation::IdleNoiseState holds for each, the inputs its pass finds for a
-// run, and its two outputs (where the last run headed, and this frame's). The noise pass
-// (idle_noise_pass.h) computes a block's channels one instruction per 8 (AVX2) or 4
-// (SSE2) characters, and the body, gaze and face stages read this frame's noise from the
-// columns, so nothing is gathered or scattered.
+// i / 8): what animation::IdleNoiseState holds for each and the inputs its pass finds for
+// a run (IdleNoiseBlock, touched at the slow channels' rate), and apart from those its two
+// outputs (IdleNoiseRows, touched every frame: where the last run headed, and this
+// frame's), so that a frame streams 160 contiguous bytes per character and not the state
+// around them. The noise pass (idle_noise_pass.h) computes a block's channels one
+// instruction per 8 (AVX2) or 4 (SSE2) characters, and the body, gaze and face stages read
+// this frame's noise from the rows, so nothing is gathered or scattered.
 
 #include <cstddef>
 #include <cstdint>
@@ -37,7 +39,7 @@ enum NoiseRow : int {
   kNoiseSmileRight = offsetof(animation::IdleNoiseOutput, mouth_smile_right) / sizeof(float),
 };
 
-/// The idle noise of 8 characters.
+/// The idle noise's state of 8 characters.
 struct IdleNoiseBlock {
   static constexpr int W = kNoiseBlock;
   static constexpr int kGroups = animation::idle_noise_layout::kGroupCount;
@@ -53,9 +55,6 @@ struct IdleNoiseBlock {
   // (the cell is cell[g]), and the drives' amplitudes.
   float t0[kGroups][W] = {};
   float amplitude[W] = {}, face_amplitude[W] = {};
-  // Outputs.
-  float to[kNoiseRows][W] = {};   ///< The noise one span after the last run.
-  float now[kNoiseRows][W] = {};  ///< This frame's, on its way to `to`.
 
   IdleNoiseBlock() {
     for (auto& g : cell)
@@ -63,10 +62,19 @@ struct IdleNoiseBlock {
   }
 };
 
-/// One character's state into lane `lane` of `b` (its outputs at rest), and back.
-void SetNoiseLane(const animation::IdleNoiseState& state, IdleNoiseBlock& b, int lane);
+/// The idle noise's outputs of 8 characters (the block of the same index's).
+struct IdleNoiseRows {
+  static constexpr int W = kNoiseBlock;
+  float to[kNoiseRows][W] = {};   ///< The noise one span after the last run.
+  float now[kNoiseRows][W] = {};  ///< This frame's, on its way to `to`.
+};
+
+/// One character's state into lane `lane` of `b` (its outputs in `rows` at rest), and back.
+void SetNoiseLane(const animation::IdleNoiseState& state, IdleNoiseBlock& b,
+                  IdleNoiseRows& rows, int lane);
 animation::IdleNoiseState NoiseLane(const IdleNoiseBlock& b, int lane);
-/// Everything of lane `from` of `a` into lane `to` of `b`.
-void CopyNoiseLane(const IdleNoiseBlock& a, int from, IdleNoiseBlock& b, int to);
+/// Everything of lane `from` of `a` and `ra` into lane `to` of `b` and `rb`.
+void CopyNoiseLane(const IdleNoiseBlock& a, const IdleNoiseRows& ra, int from,
+                   IdleNoiseBlock& b, IdleNoiseRows& rb, int to);
 
 }  // namespace enliven::runtime
