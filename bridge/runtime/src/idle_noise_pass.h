@@ -5,8 +5,8 @@
 // The idle noise (animation::IdleNoiseJob) for a block of 8 characters at once. Each due
 // character's lane first moves its noise time on and finds its cells' hashes, one lane at
 // a time (AdvanceNoiseLane: a double, a cache check, rarely a hash); the pass then computes
-// every channel of all 8 lanes with one instruction per operation (simd_lanes.h), and each
-// lane's output is scattered into its character's IdleNoiseOutput (ScatterNoiseLane).
+// every channel of all 8 lanes with one instruction per operation (simd_lanes.h) into the
+// block's output rows (IdleNoiseRows), which the body, gaze and face stages read.
 // Written once over the lane type, every step is the job's float or integer operation in
 // the job's order (noise.h's AddGradientNoiseLanes, idle_noise.cpp), so it gives the job's
 // bits on every width.

@@ -15,28 +15,23 @@
 
 namespace enliven::runtime::noise_lanes {
 
-/// CachedLatticeHashes on one lane's columns: `cell` is the cache's cell and `hash` its
-/// three hashes as low and high 32-bit halves. Most runs stay in the cell; moving on by one
-/// costs one hash.
+/// noise.h's CachedLatticeHashes on one lane's columns: `cell` is the cache's cell and
+/// `hash` its three hashes as low and high 32-bit halves. Most runs stay in the cell and
+/// return at once; the others go through a NoiseHashCache made of the columns.
 template <int W>
 void MoveCache(uint64_t& cell, uint32_t (&hash)[3][2][W], int lane, uint64_t key,
                uint64_t stream, uint64_t at) {
   if (at == cell) return;
-  auto set = [&](int k, uint64_t v) {
-    hash[k][0][lane] = static_cast<uint32_t>(v);
-    hash[k][1][lane] = static_cast<uint32_t>(v >> 32);
-  };
-  if (at == cell + 1) {
-    for (int half = 0; half < 2; ++half) {
-      hash[0][half][lane] = hash[1][half][lane];
-      hash[1][half][lane] = hash[2][half][lane];
-    }
-  } else {
-    set(0, animation::NoiseLatticeHash(key, stream, at));
-    set(1, animation::NoiseLatticeHash(key, stream, at + 1));
+  animation::NoiseHashCache cache;
+  cache.cell = cell;
+  for (int k = 0; k < 3; ++k)
+    cache.h[k] = uint64_t{hash[k][0][lane]} | uint64_t{hash[k][1][lane]} << 32;
+  animation::CachedLatticeHashes(cache, key, stream, at);
+  cell = cache.cell;
+  for (int k = 0; k < 3; ++k) {
+    hash[k][0][lane] = static_cast<uint32_t>(cache.h[k]);
+    hash[k][1][lane] = static_cast<uint32_t>(cache.h[k] >> 32);
   }
-  set(2, animation::NoiseLatticeHash(key, stream, at + 2));
-  cell = at;
 }
 
 /// noise.h's NoiseGradient, on lanes: field k of each lane's hash half.
